@@ -1,0 +1,20 @@
+/* Stiffness adjustment laws (Eq. 10-12, NOTES.md): the stiffness that
+ * puts a characteristic frequency of the undamped linear model at w,
+ * with the topology's other springs held fixed. */
+#ifndef VSX_LAWS_H
+#define VSX_LAWS_H
+
+#include "vsx/model.h"
+
+typedef struct {
+	double k_s_antiresonance; /* zero of q_i/tau_i at w */
+	double k_s_natural;       /* a natural frequency at w */
+	double k_p_natural;       /* pea natural frequency at w */
+} vsx_laws;
+
+/* NAN where the model has no such law or no positive stiffness does
+ * it. Series topologies give the k_s laws, the pea the k_p law; with
+ * the position source the natural law is that of q_o/q_i. */
+void vsx_laws_at(const vsx_model *m, double f_hz, vsx_laws *out);
+
+#endif

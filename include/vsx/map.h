@@ -1,0 +1,50 @@
+/* Power over a grid of one to three varied keys (Figs. 6-8). Work
+ * that depends only on the trajectory is done once per frequency and
+ * amplitude; the grid is spread over threads. */
+#ifndef VSX_MAP_H
+#define VSX_MAP_H
+
+#include <stddef.h>
+
+#include "vsx/params.h"
+
+#define VSX_MAP_MAX_AXES 3
+#define VSX_AXIS_MAX_N 100000
+#define VSX_MAP_MAX_POINTS 4000000
+
+typedef struct {
+	const vsx_param_info *key;
+	double from, to;
+	int n;
+} vsx_axis;
+
+/* "KEY:FROM:TO:N", a linear grid with both ends included. */
+int vsx_axis_parse(const char *spec, vsx_axis *a, vsx_err *e);
+double vsx_axis_value(const vsx_axis *a, int i);
+
+typedef struct {
+	int naxes;
+	vsx_axis axis[VSX_MAP_MAX_AXES];
+	size_t npoints;
+	double *p_avg; /* npoints, axis 0 varies slowest */
+	double *p_dd;
+} vsx_map;
+
+/* Called on the calling thread between pieces of work; return non-zero
+ * to cancel (vsx_map_run then returns VSX_EINVAL with "cancelled"). */
+typedef int (*vsx_map_progress)(void *ctx, size_t done, size_t total);
+
+/* Checks the axes against the parameter set (keys mappable, used by
+ * the topology, distinct, values in range, size within the limits). */
+int vsx_map_check(const vsx_params *base, const vsx_axis *axes, int naxes, vsx_err *e);
+
+/* nthreads <= 0: one per online processor. m->p_avg and m->p_dd are
+ * allocated here; release with vsx_map_free. */
+int vsx_map_run(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int naxes,
+		int nthreads, vsx_map_progress progress, void *ctx, vsx_err *e);
+void vsx_map_free(vsx_map *m);
+
+/* Index of grid point (i0, i1, i2) in the output arrays. */
+size_t vsx_map_index(const vsx_map *m, const int idx[VSX_MAP_MAX_AXES]);
+
+#endif

@@ -1,0 +1,34 @@
+#!/bin/sh
+# Runs every test of `make check` and closes with one summary line.
+# usage: scripts/run-tests.sh UNIT_BINARY...
+set -u
+pass=0
+fail=0
+failed=""
+run() {
+	name=$1
+	shift
+	if "$@" >"build/test-logs/$name.log" 2>&1; then
+		pass=$((pass + 1))
+		echo "ok   $name"
+	else
+		fail=$((fail + 1))
+		failed="$failed $name"
+		echo "FAIL $name"
+		sed 's/^/    /' "build/test-logs/$name.log" | tail -40
+	fi
+}
+mkdir -p build/test-logs
+for t in "$@"; do
+	run "unit/$(basename "$t")" "$t"
+done
+for t in tests/cli/*.sh; do
+	[ -e "$t" ] || continue
+	run "cli/$(basename "$t" .sh)" sh "$t" build/vsx
+done
+if [ -f man/vsx.1 ]; then
+	run man-lint sh -c 'out=$(mandoc -Tlint -W warning man/vsx.1 2>&1); echo "$out"; [ -z "$out" ]'
+fi
+echo
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

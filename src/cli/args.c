@@ -1,0 +1,164 @@
+#include <stdarg.h>
+#include <string.h>
+
+#include "cli.h"
+#include "vsx/num.h"
+
+int cli_error(const char *fmt, ...)
+{
+	va_list ap;
+	fputs("vsx: ", stderr);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fputc('\n', stderr);
+	return CLI_USAGE;
+}
+
+/* "--name VALUE" or "--name=VALUE" */
+static const char *opt_value(int argc, char **argv, int *i, const char *name)
+{
+	const char *arg = argv[*i];
+	size_t n = strlen(name);
+	if (strncmp(arg, name, n))
+		return NULL;
+	if (arg[n] == '=')
+		return arg + n + 1;
+	if (arg[n] != '\0')
+		return NULL;
+	if (*i + 1 >= argc)
+		return "";
+	return argv[++*i];
+}
+
+static int need(const char *opt, const char *v)
+{
+	if (!v || !*v)
+		return cli_error("%s needs a value", opt);
+	return 0;
+}
+
+int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
+{
+	const char *sets[512];
+	int nsets = 0;
+	const char *v;
+	const char *command = a->command;
+	memset(a, 0, sizeof *a);
+	a->command = command;
+	vsx_params_default(&a->p);
+	vsx_output_default(&a->out);
+	for (int i = 0; i < argc; i++) {
+		const char *arg = argv[i];
+		if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) {
+			a->help = 1;
+			return CLI_OK;
+		}
+		if ((allowed & OPT_SET) && (!strcmp(arg, "-s") || !strncmp(arg, "-s", 2) ||
+					    !strncmp(arg, "--set", 5))) {
+			if (!strcmp(arg, "-s") || !strcmp(arg, "--set"))
+				v = i + 1 < argc ? argv[++i] : "";
+			else if (!strncmp(arg, "--set=", 6))
+				v = arg + 6;
+			else if (arg[1] == 's' && arg[2])
+				v = arg + 2;
+			else
+				return cli_error("%s: unknown option '%s' (see vsx %s --help)", command, arg,
+						 command);
+			if (need("-s", v))
+				return CLI_USAGE;
+			if (nsets == 512)
+				return cli_error("too many -s options (at most 512)");
+			sets[nsets++] = v;
+			continue;
+		}
+		if ((allowed & OPT_FORMAT) && (v = opt_value(argc, argv, &i, "--format"))) {
+			if (!strcmp(v, "csv"))
+				a->csv = 1;
+			else if (!strcmp(v, "tsv"))
+				a->csv = 0;
+			else
+				return cli_error("--format must be tsv or csv, got '%s'", v);
+			continue;
+		}
+		if (allowed & OPT_RANGE) {
+			const char *names[3] = { "--from", "--to", "--points" };
+			int hit = -1;
+			for (int k = 0; k < 3 && hit < 0; k++)
+				if ((v = opt_value(argc, argv, &i, names[k])))
+					hit = k;
+			if (hit >= 0) {
+				if (need(names[hit], v))
+					return CLI_USAGE;
+				long n;
+				double d;
+				if (hit == 2) {
+					if (vsx_parse_int(v, &n) || n < 1 || n > 1000000)
+						return cli_error("--points must be a whole number from 1 to 1000000, got '%s'", v);
+					a->points = (int)n;
+					a->have_points = 1;
+				} else {
+					if (vsx_parse_double(v, &d) || d <= 0 || d > 1e6)
+						return cli_error("%s must be a frequency > 0 and <= 1e6 Hz, got '%s'",
+								 names[hit], v);
+					if (hit == 0)
+						a->from = d, a->have_from = 1;
+					else
+						a->to = d, a->have_to = 1;
+				}
+				continue;
+			}
+		}
+		if (allowed & OPT_AXES) {
+			const char *names[3] = { "--x", "--y", "--z" };
+			int hit = -1;
+			for (int k = 0; k < 3 && hit < 0; k++)
+				if ((v = opt_value(argc, argv, &i, names[k])))
+					hit = k;
+			if (hit >= 0) {
+				vsx_err e;
+				if (need(names[hit], v))
+					return CLI_USAGE;
+				if (vsx_axis_parse(v, &a->axis[hit], &e))
+					return cli_error("%s: %s", names[hit], e.msg);
+				a->have_axis[hit] = 1;
+				continue;
+			}
+		}
+		if ((allowed & OPT_THREADS) && (v = opt_value(argc, argv, &i, "--threads"))) {
+			long n;
+			if (vsx_parse_int(v, &n) || n < 1 || n > 64)
+				return cli_error("--threads must be a whole number from 1 to 64, got '%s'", v);
+			a->threads = (int)n;
+			continue;
+		}
+		if ((allowed & OPT_OUTDIR) && (!strcmp(arg, "-o") || (v = opt_value(argc, argv, &i, "--output")))) {
+			if (!strcmp(arg, "-o"))
+				v = i + 1 < argc ? argv[++i] : "";
+			if (need("-o", v))
+				return CLI_USAGE;
+			a->outdir = v;
+			continue;
+		}
+		if (arg[0] == '-' && arg[1] != '\0')
+			return cli_error("%s: unknown option '%s' (see vsx %s --help)", command, arg, command);
+		if (allowed & OPT_MANY) {
+			if (a->npresets == 256)
+				return cli_error("too many presets (at most 256)");
+			a->presets[a->npresets++] = arg;
+			continue;
+		}
+		if (a->preset)
+			return cli_error("%s: one preset only, got '%s' and '%s'", command, a->preset, arg);
+		a->preset = arg;
+	}
+	vsx_err e;
+	if (a->preset && vsx_preset_read(a->preset, &a->p, &a->out, NULL, &e))
+		return cli_error("%s", e.msg);
+	for (int i = 0; i < nsets; i++)
+		if (vsx_param_assign(&a->p, sets[i], &e))
+			return cli_error("-s %s: %s", sets[i], e.msg);
+	if (vsx_params_check(&a->p, &e))
+		return cli_error("%s", e.msg);
+	return CLI_OK;
+}

@@ -1,0 +1,139 @@
+/* batch: run each preset's [output] section into a directory */
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+static void stem(const char *path, char *out, size_t len)
+{
+	const char *b = strrchr(path, '/');
+	b = b ? b + 1 : path;
+	snprintf(out, len, "%s", b);
+	char *dot = strrchr(out, '.');
+	if (dot && dot != out)
+		*dot = '\0';
+}
+
+static int count_lines(const char *path)
+{
+	FILE *fp = fopen(path, "r");
+	int n = 0, c;
+	if (!fp)
+		return -1;
+	while ((c = getc(fp)) != EOF)
+		n += c == '\n';
+	fclose(fp);
+	return n;
+}
+
+/* one output file, written to a temporary and renamed into place */
+static int run_one(const char *dir, const char *name, const char *kind, const vsx_params *p,
+		   const vsx_output *o, int csv)
+{
+	char path[VSX_PATH_MAX + 64], tmp[VSX_PATH_MAX + 80];
+	snprintf(path, sizeof path, "%s/%s-%s.%s", dir, name, kind, csv ? "csv" : "tsv");
+	snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
+	int fd = mkstemp(tmp);
+	if (fd < 0)
+		return cli_error("batch: cannot write %s: %s", path, strerror(errno)), CLI_FAIL;
+	fchmod(fd, 0644);
+	FILE *fp = fdopen(fd, "w");
+	table t;
+	if (!fp || table_open(&t, fp, csv)) {
+		if (fp)
+			fclose(fp);
+		else
+			close(fd);
+		unlink(tmp);
+		return cli_error("batch: out of memory"), CLI_FAIL;
+	}
+	int st;
+	if (!strcmp(kind, "report")) {
+		st = write_report(&t, p);
+	} else if (!strcmp(kind, "bode")) {
+		st = write_bode(&t, p, o->bode_from, o->bode_to, o->bode_points);
+	} else if (!strcmp(kind, "laws")) {
+		st = write_laws(&t, p, o->laws_from, o->laws_to, o->laws_points);
+	} else {
+		vsx_axis axes[VSX_MAP_MAX_AXES];
+		int n = 0;
+		vsx_err e;
+		st = CLI_OK;
+		for (int k = 0; k < VSX_MAP_MAX_AXES && o->map_axis[k][0]; k++)
+			if (vsx_axis_parse(o->map_axis[k], &axes[n++], &e))
+				st = cli_error("batch: %s: map_%c: %s", name, "xyz"[k], e.msg);
+		if (st == CLI_OK && n == 0)
+			st = cli_error("batch: %s: outputs = map needs map_x in [output]", name);
+		if (st == CLI_OK)
+			st = write_map(&t, p, axes, n, 0);
+	}
+	int werr = table_close(&t);
+	if (fclose(fp) && !werr)
+		werr = 1;
+	if (st == CLI_OK && werr)
+		st = (cli_error("batch: write error on %s", path), CLI_FAIL);
+	if (st == CLI_OK && rename(tmp, path))
+		st = (cli_error("batch: cannot write %s: %s", path, strerror(errno)), CLI_FAIL);
+	if (st != CLI_OK) {
+		unlink(tmp);
+		return st;
+	}
+	printf("wrote %s (%d lines)\n", path, count_lines(path));
+	return CLI_OK;
+}
+
+int cmd_batch(int argc, char **argv)
+{
+	cli_args a;
+	a.command = "batch";
+	int st = cli_parse(argc, argv, OPT_OUTDIR | OPT_FORMAT | OPT_MANY, &a);
+	if (st)
+		return st;
+	if (a.help) {
+		help_command("batch", stdout);
+		return CLI_OK;
+	}
+	if (a.npresets == 0)
+		return cli_error("batch: name at least one preset");
+	const char *dir = a.outdir ? a.outdir : ".";
+	int csv_forced = a.csv;
+	/* read every preset first: a bad one stops the batch before any output */
+	static vsx_params ps[256];
+	static vsx_output os[256];
+	for (int i = 0; i < a.npresets; i++) {
+		vsx_err e;
+		vsx_params_default(&ps[i]);
+		vsx_output_default(&os[i]);
+		if (vsx_preset_read(a.presets[i], &ps[i], &os[i], NULL, &e))
+			return cli_error("%s", e.msg);
+		if ((os[i].kinds & VSX_OUT_MAP) && !os[i].map_axis[0][0])
+			return cli_error("%s: outputs = map needs map_x in [output]", a.presets[i]);
+	}
+	struct stat sb;
+	if (stat(dir, &sb)) {
+		if (mkdir(dir, 0777))
+			return cli_error("batch: cannot create %s: %s", dir, strerror(errno)), CLI_FAIL;
+	} else if (!S_ISDIR(sb.st_mode)) {
+		return cli_error("batch: %s is not a directory", dir);
+	}
+	static const struct { unsigned bit; const char *kind; } kinds[] = {
+		{ VSX_OUT_REPORT, "report" }, { VSX_OUT_BODE, "bode" },
+		{ VSX_OUT_MAP, "map" }, { VSX_OUT_LAWS, "laws" },
+	};
+	for (int i = 0; i < a.npresets; i++) {
+		char name[256];
+		stem(a.presets[i], name, sizeof name);
+		unsigned want = os[i].kinds ? os[i].kinds : VSX_OUT_REPORT;
+		for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
+			if (!(want & kinds[k].bit))
+				continue;
+			st = run_one(dir, name, kinds[k].kind, &ps[i], &os[i], csv_forced || os[i].csv);
+			if (st)
+				return st;
+		}
+	}
+	return CLI_OK;
+}

@@ -1,0 +1,78 @@
+/* The batch command line: shared declarations of src/cli. */
+#ifndef VSX_CLI_H
+#define VSX_CLI_H
+
+#include <stdio.h>
+
+#include "vsx/map.h"
+#include "vsx/params.h"
+#include "vsx/preset.h"
+
+/* exit statuses */
+enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
+
+/* buffered TSV/CSV writer */
+typedef struct {
+	FILE *fp;
+	int csv;
+	int col;
+	char *buf;
+	size_t len, cap;
+	int failed;
+} table;
+
+int table_open(table *t, FILE *fp, int csv);
+void table_str(table *t, const char *s);
+void table_num(table *t, double v);
+void table_raw(table *t, const char *s, size_t n); /* pre-formatted cell */
+void table_end_row(table *t);
+void table_header(table *t, const char *const *names, int n);
+int table_close(table *t); /* 0 when everything was written */
+
+/* options a command accepts */
+enum {
+	OPT_SET = 1, OPT_FORMAT = 2, OPT_RANGE = 4, OPT_AXES = 8, OPT_OUTDIR = 16,
+	OPT_THREADS = 32, OPT_MANY = 64
+};
+
+typedef struct {
+	const char *command;
+	vsx_params p;
+	vsx_output out;             /* from the preset's [output] */
+	const char *preset;         /* NULL: built-in default */
+	const char *presets[256];   /* batch */
+	int npresets;
+	int csv;
+	int have_from, have_to, have_points;
+	double from, to;
+	int points;
+	vsx_axis axis[VSX_MAP_MAX_AXES];
+	int have_axis[VSX_MAP_MAX_AXES];
+	const char *outdir;
+	int threads;
+	int help;
+} cli_args;
+
+/* Parses argv (after the command name), loads the preset and applies
+ * -s in order. Prints the error and returns CLI_USAGE on bad input. */
+int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a);
+int cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* writers shared by the commands and batch */
+int write_report(table *t, const vsx_params *p);
+int write_bode(table *t, const vsx_params *p, double from, double to, int n);
+int write_laws(table *t, const vsx_params *p, double from, double to, int n);
+int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes, int threads);
+
+int cmd_report(int argc, char **argv);
+int cmd_bode(int argc, char **argv);
+int cmd_laws(int argc, char **argv);
+int cmd_map(int argc, char **argv);
+int cmd_batch(int argc, char **argv);
+
+/* help.c */
+void help_main(FILE *fp);
+int help_command(const char *command, FILE *fp); /* 0 when known */
+void help_keys(FILE *fp);
+
+#endif

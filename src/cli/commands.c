@@ -1,0 +1,99 @@
+/* report, bode, laws, map: parse, compute, print to stdout */
+#include <string.h>
+
+#include "cli.h"
+
+static int finish(table *t, int st)
+{
+	if (table_close(t) && st == CLI_OK) {
+		cli_error("write error on standard output");
+		return CLI_FAIL;
+	}
+	return st;
+}
+
+static int start(int argc, char **argv, const char *name, unsigned allowed, cli_args *a,
+		 table *t)
+{
+	a->command = name;
+	int st = cli_parse(argc, argv, allowed, a);
+	if (st)
+		return st;
+	if (a->help) {
+		help_command(name, stdout);
+		return -1;
+	}
+	if (table_open(t, stdout, a->csv))
+		return cli_error("out of memory");
+	return CLI_OK;
+}
+
+static int range_check(const cli_args *a, double from, double to)
+{
+	if (!(from < to) && !(from == to && a->points == 1))
+		return cli_error("%s: --from must be below --to (or equal with --points 1)", a->command);
+	return CLI_OK;
+}
+
+int cmd_report(int argc, char **argv)
+{
+	cli_args a;
+	table t;
+	int st = start(argc, argv, "report", OPT_SET | OPT_FORMAT, &a, &t);
+	if (st)
+		return st < 0 ? CLI_OK : st;
+	return finish(&t, write_report(&t, &a.p));
+}
+
+static int sweep(int argc, char **argv, const char *name, double dfrom, double dto, int dn,
+		 int (*write)(table *, const vsx_params *, double, double, int))
+{
+	cli_args a;
+	table t;
+	int st = start(argc, argv, name, OPT_SET | OPT_FORMAT | OPT_RANGE, &a, &t);
+	if (st)
+		return st < 0 ? CLI_OK : st;
+	double from = a.have_from ? a.from : dfrom, to = a.have_to ? a.to : dto;
+	if (!a.have_points)
+		a.points = dn;
+	if ((st = range_check(&a, from, to))) {
+		table_close(&t);
+		return st;
+	}
+	return finish(&t, write(&t, &a.p, from, to, a.points));
+}
+
+int cmd_bode(int argc, char **argv)
+{
+	return sweep(argc, argv, "bode", 0.1, 10, 400, write_bode);
+}
+
+int cmd_laws(int argc, char **argv)
+{
+	return sweep(argc, argv, "laws", 0.1, 3.5, 400, write_laws);
+}
+
+int cmd_map(int argc, char **argv)
+{
+	cli_args a;
+	table t;
+	int st = start(argc, argv, "map", OPT_SET | OPT_FORMAT | OPT_AXES | OPT_THREADS, &a, &t);
+	if (st)
+		return st < 0 ? CLI_OK : st;
+	vsx_axis axes[VSX_MAP_MAX_AXES];
+	int n = 0;
+	if (!a.have_axis[0]) {
+		table_close(&t);
+		return cli_error("map: --x KEY:FROM:TO:N is required");
+	}
+	for (int k = 0; k < VSX_MAP_MAX_AXES; k++) {
+		if (!a.have_axis[k])
+			continue;
+		if (k > n) {
+			table_close(&t);
+			return cli_error("map: --z needs --y");
+		}
+		axes[n++] = a.axis[k];
+	}
+	return finish(&t, write_map(&t, &a.p, axes, n, a.threads));
+}

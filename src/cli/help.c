@@ -1,0 +1,94 @@
+#include <string.h>
+
+#include "cli.h"
+#include "vsx/num.h"
+
+void help_main(FILE *fp)
+{
+	fputs("usage: vsx [PRESET]                  the explorer (terminal UI)\n"
+	      "       vsx report [PRESET] [-s KEY=VALUE]...\n"
+	      "       vsx bode   [PRESET] [-s ...] [--from HZ] [--to HZ] [--points N]\n"
+	      "       vsx map    [PRESET] [-s ...] --x KEY:FROM:TO:N [--y ...] [--z ...]\n"
+	      "       vsx laws   [PRESET] [-s ...] [--from HZ] [--to HZ] [--points N]\n"
+	      "       vsx batch  PRESET... [-o DIR]\n"
+	      "       vsx --help | --version | COMMAND --help\n"
+	      "\n"
+	      "Dynamics of variable-stiffness actuators (SEA, PEA, SoPEA, SiPEA, SioPEA):\n"
+	      "transfer functions, characteristic frequencies, mode shapes, average power\n"
+	      "by inverse dynamics and stiffness adjustment laws. Tables are tab-separated\n"
+	      "(--format csv for CSV); numbers print so that they read back exactly.\n"
+	      "\n",
+	      fp);
+	help_keys(fp);
+	fputs("\nExit status: 0 success, 1 failure while writing, 2 bad input.\n"
+	      "See vsx(1) for the output columns and the preset format.\n",
+	      fp);
+}
+
+void help_keys(FILE *fp)
+{
+	fputs("Keys (presets, -s KEY=VALUE, map axes):\n", fp);
+	for (size_t i = 0; i < vsx_param_count; i++) {
+		const vsx_param_info *pi = &vsx_param_table[i];
+		char def[64] = "", range[96] = "";
+		vsx_params d;
+		vsx_params_default(&d);
+		vsx_param_format(&d, pi, def, sizeof def);
+		if (pi->type == VSX_PT_DOUBLE || pi->type == VSX_PT_INT) {
+			char lo[VSX_NUM_BUF], hi[VSX_NUM_BUF];
+			vsx_fmt_double(lo, pi->min);
+			vsx_fmt_double(hi, pi->max);
+			snprintf(range, sizeof range, "%s%s..%s", (pi->flags & VSX_PF_MIN_OPEN) ? ">" : "",
+				 lo, hi);
+		}
+		fprintf(fp, "  %-15s %-9s %-10s %-12s %s%s\n", pi->name, pi->unit[0] ? pi->unit : "-",
+			def[0] ? def : "-", range[0] ? range : "", pi->help,
+			(pi->flags & VSX_PF_MAPPABLE) ? " (map axis)" : "");
+	}
+}
+
+static const struct {
+	const char *name, *text;
+} commands[] = {
+	{ "report",
+	  "usage: vsx report [PRESET] [-s KEY=VALUE]... [--format tsv|csv]\n"
+	  "One KEY<TAB>VALUE line each: topology k_s k_pi k_po k_p freq_hz amp_deg\n"
+	  "f_n1_hz f_n2_hz f_a_hz u1 u2 mag_qo_db phase_qo_deg mag_qi_db phase_qi_deg\n"
+	  "p_avg_w p_dd_w p_peak_w e_cycle_j k_s_antiresonance k_s_natural k_p_natural.\n"
+	  "A value the topology does not have is nan.\n" },
+	{ "bode",
+	  "usage: vsx bode [PRESET] [-s KEY=VALUE]... [--from HZ] [--to HZ] [--points N]\n"
+	  "Frequency response of q_o/tau_i and q_i/tau_i (dB re 1 rad/Nm, deg), log-spaced\n"
+	  "from --from to --to inclusive (default 0.1 to 10 Hz, 400 points). Columns:\n"
+	  "freq_hz mag_qo_db phase_qo_deg mag_qi_db phase_qi_deg.\n" },
+	{ "map",
+	  "usage: vsx map [PRESET] [-s KEY=VALUE]... --x KEY:FROM:TO:N [--y ...] [--z ...]\n"
+	  "               [--threads N] [--format tsv|csv]\n"
+	  "Average power over a linear grid of one to three of k_s k_pi k_po k_p freq_hz\n"
+	  "amp_deg (both ends included). Columns: the varied keys, p_avg_w, p_dd_w; the\n"
+	  "--x key varies slowest.\n" },
+	{ "laws",
+	  "usage: vsx laws [PRESET] [-s KEY=VALUE]... [--from HZ] [--to HZ] [--points N]\n"
+	  "Stiffness adjustment laws over a linear frequency grid (default 0.1 to 3.5 Hz,\n"
+	  "400 points). Columns: freq_hz k_s_antiresonance k_s_natural k_p_natural; nan\n"
+	  "where the topology has no such law or no positive stiffness exists.\n" },
+	{ "batch",
+	  "usage: vsx batch PRESET... [-o DIR] [--format tsv|csv]\n"
+	  "Runs the [output] section of each preset (outputs = report, bode, map, laws;\n"
+	  "bode_from bode_to bode_points laws_from laws_to laws_points map_x map_y map_z\n"
+	  "format) into DIR (default .), one file PRESET-KIND.tsv per preset and kind.\n" },
+};
+
+int help_command(const char *command, FILE *fp)
+{
+	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+		if (!strcmp(commands[i].name, command)) {
+			fputs(commands[i].text, fp);
+			if (strcmp(command, "batch")) {
+				fputc('\n', fp);
+				help_keys(fp);
+			}
+			return 0;
+		}
+	return -1;
+}

@@ -1,0 +1,44 @@
+#include <locale.h>
+#include <string.h>
+
+#include "cli.h"
+
+#ifndef VSX_VERSION
+#define VSX_VERSION "dev"
+#endif
+
+/* the explorer; a weak stub until src/tui provides it */
+int vsx_tui_main(const char *preset) __attribute__((weak));
+
+static const struct {
+	const char *name;
+	int (*run)(int argc, char **argv);
+} commands[] = {
+	{ "report", cmd_report }, { "bode", cmd_bode }, { "map", cmd_map },
+	{ "laws", cmd_laws },     { "batch", cmd_batch },
+};
+
+int main(int argc, char **argv)
+{
+	setlocale(LC_CTYPE, "");
+	if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
+		help_main(stdout);
+		return CLI_OK;
+	}
+	if (argc >= 2 && !strcmp(argv[1], "--version")) {
+		printf("vsx %s\n", VSX_VERSION);
+		return CLI_OK;
+	}
+	if (argc >= 2)
+		for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+			if (!strcmp(argv[1], commands[i].name))
+				return commands[i].run(argc - 2, argv + 2);
+	if (argc > 2 || (argc == 2 && argv[1][0] == '-'))
+		return cli_error("unknown command or option '%s' (see vsx --help)", argv[1]);
+	if (vsx_tui_main)
+		return vsx_tui_main(argc == 2 ? argv[1] : NULL);
+	if (argc == 2)
+		return cli_error("unknown command '%s' (see vsx --help)", argv[1]);
+	help_main(stderr);
+	return CLI_USAGE;
+}

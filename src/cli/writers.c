@@ -1,0 +1,148 @@
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "vsx/num.h"
+#include "vsx/report.h"
+
+int write_report(table *t, const vsx_params *p)
+{
+	vsx_report r;
+	vsx_err e;
+	if (vsx_report_compute(p, &r, &e))
+		return cli_error("%s", e.msg);
+	const vsx_param_info *pi;
+	struct {
+		const char *key;
+		double v;
+	} rows[] = {
+		{ "k_s", NAN }, { "k_pi", NAN }, { "k_po", NAN }, { "k_p", NAN },
+		{ "freq_hz", p->freq_hz }, { "amp_deg", NAN },
+		{ "f_n1_hz", r.modes.f_n1 }, { "f_n2_hz", r.modes.f_n2 }, { "f_a_hz", r.modes.f_a },
+		{ "u1", r.modes.u1 }, { "u2", r.modes.u2 },
+		{ "mag_qo_db", r.mag_qo_db }, { "phase_qo_deg", r.phase_qo_deg },
+		{ "mag_qi_db", r.mag_qi_db }, { "phase_qi_deg", r.phase_qi_deg },
+		{ "p_avg_w", r.power.p_avg }, { "p_dd_w", r.power.p_dd },
+		{ "p_peak_w", r.power.p_peak }, { "e_cycle_j", r.power.e_cycle },
+		{ "k_s_antiresonance", r.laws.k_s_antiresonance },
+		{ "k_s_natural", r.laws.k_s_natural }, { "k_p_natural", r.laws.k_p_natural },
+	};
+	for (int i = 0; i < 6; i++)
+		if ((pi = vsx_param_find(rows[i].key)) && vsx_param_applies(p, pi))
+			rows[i].v = vsx_param_get_double(p, pi);
+	table_str(t, "topology");
+	table_str(t, vsx_topology_names[p->topology]);
+	table_end_row(t);
+	for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+		table_str(t, rows[i].key);
+		table_num(t, rows[i].v);
+		table_end_row(t);
+	}
+	return CLI_OK;
+}
+
+int write_bode(table *t, const vsx_params *p, double from, double to, int n)
+{
+	static const char *const head[] = { "freq_hz", "mag_qo_db", "phase_qo_deg", "mag_qi_db",
+					     "phase_qi_deg" };
+	vsx_model m;
+	vsx_bode b;
+	vsx_model_from_params(p, &m);
+	vsx_bode_init(&b, &m);
+	table_header(t, head, 5);
+	for (int i = 0; i < n; i++) {
+		double f = vsx_logspace(from, to, i, n), row[4];
+		vsx_bode_at(&b, f, row);
+		table_num(t, f);
+		for (int k = 0; k < 4; k++)
+			table_num(t, row[k]);
+		table_end_row(t);
+	}
+	return CLI_OK;
+}
+
+int write_laws(table *t, const vsx_params *p, double from, double to, int n)
+{
+	static const char *const head[] = { "freq_hz", "k_s_antiresonance", "k_s_natural",
+					     "k_p_natural" };
+	vsx_model m;
+	vsx_model_from_params(p, &m);
+	table_header(t, head, 4);
+	vsx_axis ax = { NULL, from, to, n };
+	for (int i = 0; i < n; i++) {
+		double f = vsx_axis_value(&ax, i);
+		vsx_laws l;
+		vsx_laws_at(&m, f, &l);
+		table_num(t, f);
+		table_num(t, l.k_s_antiresonance);
+		table_num(t, l.k_s_natural);
+		table_num(t, l.k_p_natural);
+		table_end_row(t);
+	}
+	return CLI_OK;
+}
+
+/* formatted values of one axis, each computed once */
+typedef struct {
+	char (*s)[VSX_NUM_BUF];
+	unsigned char *len;
+} axis_text;
+
+static int axis_text_init(axis_text *at, const vsx_axis *a)
+{
+	at->s = malloc(sizeof at->s[0] * (size_t)a->n);
+	at->len = malloc((size_t)a->n);
+	if (!at->s || !at->len)
+		return -1;
+	for (int i = 0; i < a->n; i++)
+		at->len[i] = (unsigned char)vsx_fmt_double(at->s[i], vsx_axis_value(a, i));
+	return 0;
+}
+
+int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes, int threads)
+{
+	vsx_map m;
+	vsx_err e;
+	if (vsx_map_run(&m, p, axes, naxes, threads, NULL, NULL, &e))
+		return cli_error("map: %s", e.msg);
+	axis_text at[VSX_MAP_MAX_AXES] = { { 0 } };
+	int st = CLI_OK;
+	for (int a = 0; a < naxes; a++)
+		if (axis_text_init(&at[a], &axes[a])) {
+			st = cli_error("map: out of memory");
+			goto out;
+		}
+	for (int a = 0; a < naxes; a++)
+		table_str(t, axes[a].key->name);
+	table_str(t, "p_avg_w");
+	table_str(t, "p_dd_w");
+	table_end_row(t);
+	int idx[VSX_MAP_MAX_AXES] = { 0 };
+	char dd[VSX_NUM_BUF];
+	double last_dd = NAN;
+	int dd_len = 0;
+	for (size_t g = 0; g < m.npoints; g++) {
+		size_t rest = g;
+		for (int a = naxes - 1; a >= 0; a--) {
+			idx[a] = (int)(rest % (size_t)axes[a].n);
+			rest /= (size_t)axes[a].n;
+		}
+		for (int a = 0; a < naxes; a++)
+			table_raw(t, at[a].s[idx[a]], at[a].len[idx[a]]);
+		table_num(t, m.p_avg[g]);
+		if (!(m.p_dd[g] == last_dd)) {
+			last_dd = m.p_dd[g];
+			dd_len = vsx_fmt_double(dd, last_dd);
+		}
+		table_raw(t, dd, (size_t)dd_len);
+		table_end_row(t);
+	}
+out:
+	for (int a = 0; a < naxes; a++) {
+		free(at[a].s);
+		free(at[a].len);
+	}
+	vsx_map_free(&m);
+	return st;
+}

@@ -1,0 +1,129 @@
+#include <complex.h>
+#include <fftw3.h>
+#include <math.h>
+#include <string.h>
+
+#include "vsx/fft.h"
+
+struct vsx_fft {
+	int n, nc;
+	double *in, *out;
+	fftw_complex *spec, *work;
+	fftw_plan fwd, inv;
+};
+
+vsx_fft *vsx_fft_init(int n)
+{
+	if (n < 4 || n % 2)
+		return NULL;
+	vsx_fft *f = fftw_malloc(sizeof *f);
+	if (!f)
+		return NULL;
+	memset(f, 0, sizeof *f);
+	f->n = n;
+	f->nc = n / 2 + 1;
+	f->in = fftw_alloc_real((size_t)n);
+	f->out = fftw_alloc_real((size_t)n);
+	f->spec = fftw_alloc_complex((size_t)f->nc);
+	f->work = fftw_alloc_complex((size_t)f->nc);
+	if (f->in && f->out && f->spec && f->work) {
+		f->fwd = fftw_plan_dft_r2c_1d(n, f->in, f->spec, FFTW_ESTIMATE);
+		f->inv = fftw_plan_dft_c2r_1d(n, f->work, f->out, FFTW_ESTIMATE);
+	}
+	if (!f->fwd || !f->inv) {
+		vsx_fft_destroy(f);
+		return NULL;
+	}
+	memset(f->in, 0, sizeof f->in[0] * (size_t)n);
+	memset(f->spec, 0, sizeof f->spec[0] * (size_t)f->nc);
+	return f;
+}
+
+void vsx_fft_destroy(vsx_fft *f)
+{
+	if (!f)
+		return;
+	if (f->fwd)
+		fftw_destroy_plan(f->fwd);
+	if (f->inv)
+		fftw_destroy_plan(f->inv);
+	fftw_free(f->in);
+	fftw_free(f->out);
+	fftw_free(f->spec);
+	fftw_free(f->work);
+	fftw_free(f);
+}
+
+int vsx_fft_size(const vsx_fft *f)
+{
+	return f->n;
+}
+
+double *vsx_fft_input(vsx_fft *f)
+{
+	return f->in;
+}
+
+void vsx_fft_execute(vsx_fft *f)
+{
+	fftw_execute(f->fwd);
+}
+
+static void inverse(vsx_fft *f, double *out)
+{
+	fftw_execute(f->inv);
+	double s = 1.0 / f->n;
+	for (int i = 0; i < f->n; i++)
+		out[i] = f->out[i] * s;
+}
+
+void vsx_fft_derivative(vsx_fft *f, int order, double omega, double *out)
+{
+	const double complex *S = (const double complex *)f->spec;
+	double complex *W = (double complex *)f->work;
+	for (int k = 0; k < f->nc; k++) {
+		double complex m = 1;
+		for (int o = 0; o < order; o++)
+			m *= I * (k * omega);
+		W[k] = S[k] * m;
+	}
+	if (order % 2)
+		W[f->nc - 1] = 0;
+	inverse(f, out);
+}
+
+void vsx_fft_antiderivative(vsx_fft *f, double omega, double *out)
+{
+	const double complex *S = (const double complex *)f->spec;
+	double complex *W = (double complex *)f->work;
+	double mean = creal(S[0]) / f->n, T = 2 * M_PI / omega;
+	W[0] = 0;
+	for (int k = 1; k < f->nc; k++)
+		W[k] = S[k] / (I * (k * omega));
+	W[f->nc - 1] = 0;
+	inverse(f, out);
+	double F0 = out[0];
+	for (int i = 0; i < f->n; i++)
+		out[i] = out[i] - F0 + mean * T * i / f->n;
+	out[f->n] = mean * T;
+}
+
+double vsx_fft_harmonic(const vsx_fft *f, int k)
+{
+	const double complex *S = (const double complex *)f->spec;
+	return cabs(S[k]) / f->n;
+}
+
+void vsx_fft_synthesize(vsx_fft *f, double c0, int nh, const double *a, const double *b,
+			double *out)
+{
+	double complex *S = (double complex *)f->spec;
+	memset(S, 0, sizeof S[0] * (size_t)f->nc);
+	S[0] = c0 * f->n;
+	for (int k = 1; k <= nh && k < f->nc; k++)
+		S[k] = 0.5 * f->n * (a[k - 1] - I * b[k - 1]);
+	if (nh >= f->nc - 1)
+		S[f->nc - 1] = f->n * a[f->nc - 2]; /* Nyquist: cos only */
+	memcpy(f->work, f->spec, sizeof S[0] * (size_t)f->nc);
+	inverse(f, out);
+}

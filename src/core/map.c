@@ -1,0 +1,302 @@
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "vsx/map.h"
+#include "vsx/num.h"
+#include "vsx/power.h"
+#include "vsx/traj.h"
+
+#define MAX_THREADS 64
+
+int vsx_axis_parse(const char *spec, vsx_axis *a, vsx_err *e)
+{
+	char buf[256], *f[5];
+	int nf = 0;
+	if (strlen(spec) >= sizeof buf)
+		return vsx_err_set(e, VSX_EINVAL, "grid spec too long: '%.40s...'", spec);
+	strcpy(buf, spec);
+	for (char *s = buf; nf < 5;) {
+		f[nf++] = s;
+		char *c = strchr(s, ':');
+		if (!c)
+			break;
+		*c = '\0';
+		s = c + 1;
+	}
+	if (nf != 4)
+		return vsx_err_set(e, VSX_EINVAL, "grid must be KEY:FROM:TO:N, got '%s'", spec);
+	a->key = vsx_param_find(f[0]);
+	if (!a->key)
+		return vsx_err_set(e, VSX_EUNKNOWN, "grid: unknown key '%s'", f[0]);
+	if (!(a->key->flags & VSX_PF_MAPPABLE))
+		return vsx_err_set(e, VSX_EINVAL,
+				   "grid: %s cannot be varied (k_s, k_pi, k_po, k_p, freq_hz, amp_deg can)",
+				   f[0]);
+	long n;
+	if (vsx_parse_double(f[1], &a->from) || vsx_parse_double(f[2], &a->to))
+		return vsx_err_set(e, VSX_EINVAL, "grid %s: FROM and TO must be finite numbers, got '%s'",
+				   f[0], spec);
+	if (vsx_parse_int(f[3], &n) || n < 1)
+		return vsx_err_set(e, VSX_EINVAL, "grid %s: N must be a whole number >= 1, got '%s'",
+				   f[0], f[3]);
+	if (n > VSX_AXIS_MAX_N)
+		return vsx_err_set(e, VSX_ELIMIT, "grid %s: N = %ld exceeds the limit of %d points per axis",
+				   f[0], n, VSX_AXIS_MAX_N);
+	if (n == 1 && a->from != a->to)
+		return vsx_err_set(e, VSX_EINVAL, "grid %s: N = 1 needs FROM = TO", f[0]);
+	a->n = (int)n;
+	return VSX_OK;
+}
+
+double vsx_axis_value(const vsx_axis *a, int i)
+{
+	if (a->n <= 1 || i == 0)
+		return a->from;
+	if (i == a->n - 1)
+		return a->to;
+	return a->from + (a->to - a->from) * ((double)i / (a->n - 1));
+}
+
+int vsx_map_check(const vsx_params *base, const vsx_axis *axes, int naxes, vsx_err *e)
+{
+	if (naxes < 1 || naxes > VSX_MAP_MAX_AXES)
+		return vsx_err_set(e, VSX_EINVAL, "a map needs one to three axes");
+	double total = 1;
+	for (int i = 0; i < naxes; i++) {
+		const vsx_param_info *pi = axes[i].key;
+		for (int j = 0; j < i; j++)
+			if (axes[j].key == pi)
+				return vsx_err_set(e, VSX_EINVAL, "grid: %s given twice", pi->name);
+		if (!vsx_param_applies(base, pi)) {
+			if (!strcmp(pi->name, "amp_deg"))
+				return vsx_err_set(e, VSX_EINVAL,
+						   "grid: amp_deg applies to trajectory = sine only");
+			return vsx_err_set(e, VSX_EINVAL, "grid: %s has no effect on topology %s",
+					   pi->name, vsx_topology_names[base->topology]);
+		}
+		vsx_params tmp = *base;
+		vsx_err ve;
+		if (vsx_param_set_double(&tmp, pi, axes[i].from, &ve) ||
+		    vsx_param_set_double(&tmp, pi, axes[i].to, &ve))
+			return vsx_err_set(e, VSX_ERANGE, "grid: %s", ve.msg);
+		total *= axes[i].n;
+	}
+	if (total > VSX_MAP_MAX_POINTS)
+		return vsx_err_set(e, VSX_ELIMIT, "grid of %.0f points exceeds the limit of %d points",
+				   total, VSX_MAP_MAX_POINTS);
+	return VSX_OK;
+}
+
+size_t vsx_map_index(const vsx_map *m, const int idx[VSX_MAP_MAX_AXES])
+{
+	size_t k = 0;
+	for (int a = 0; a < m->naxes; a++)
+		k = k * (size_t)m->axis[a].n + (size_t)idx[a];
+	return k;
+}
+
+static int is_traj_key(const vsx_param_info *pi)
+{
+	return !strcmp(pi->name, "freq_hz") || !strcmp(pi->name, "amp_deg");
+}
+
+typedef struct {
+	vsx_map *m;
+	const vsx_params *base;
+	const vsx_traj *fixed_traj; /* non-sine trajectories: shared */
+	int tax[VSX_MAP_MAX_AXES], ntax; /* trajectory axes */
+	int sax[VSX_MAP_MAX_AXES], nsax; /* stiffness axes */
+	size_t ncombo, nstiff, chunk, ntasks;
+	atomic_size_t next, done;
+	atomic_int cancel;
+	int n;
+} job;
+
+typedef struct {
+	job *j;
+	vsx_power *w;
+	double *scratch;
+	vsx_traj *traj;
+	long current;
+} worker;
+
+static void index_of(const job *j, const int *ax, int nax, size_t flat, int *idx)
+{
+	for (int k = nax - 1; k >= 0; k--) {
+		int n = j->m->axis[ax[k]].n;
+		idx[ax[k]] = (int)(flat % (size_t)n);
+		flat /= (size_t)n;
+	}
+}
+
+static void set_value(vsx_params *p, const vsx_param_info *pi, double v)
+{
+	*(double *)((char *)p + pi->offset) = v;
+}
+
+static void run_task(worker *wk, size_t task)
+{
+	job *j = wk->j;
+	vsx_map *m = j->m;
+	size_t per_combo = (j->nstiff + j->chunk - 1) / j->chunk;
+	size_t combo = task / per_combo, s0 = (task % per_combo) * j->chunk;
+	size_t s1 = s0 + j->chunk < j->nstiff ? s0 + j->chunk : j->nstiff;
+	int idx[VSX_MAP_MAX_AXES] = { 0 };
+	vsx_params p = *j->base;
+	index_of(j, j->tax, j->ntax, combo, idx);
+	for (int k = 0; k < j->ntax; k++)
+		set_value(&p, m->axis[j->tax[k]].key, vsx_axis_value(&m->axis[j->tax[k]], idx[j->tax[k]]));
+	if (wk->current != (long)combo) {
+		const vsx_traj *tr = j->fixed_traj;
+		if (!tr) {
+			vsx_traj_init(wk->traj, &p, NULL); /* sine: cannot fail */
+			tr = wk->traj;
+		}
+		double G = p.gravity ? p.m_o * p.g * p.l : 0;
+		vsx_power_prepare(wk->w, tr, p.freq_hz, p.I_o, G);
+		wk->current = (long)combo;
+	}
+	double pdd = vsx_power_dd(wk->w);
+	for (size_t s = s0; s < s1; s++) {
+		index_of(j, j->sax, j->nsax, s, idx);
+		for (int k = 0; k < j->nsax; k++)
+			set_value(&p, m->axis[j->sax[k]].key,
+				  vsx_axis_value(&m->axis[j->sax[k]], idx[j->sax[k]]));
+		vsx_power_model pm;
+		vsx_power_model_from_params(&p, &pm);
+		size_t g = vsx_map_index(m, idx);
+		m->p_avg[g] = vsx_power_avg(wk->w, &pm, wk->scratch);
+		m->p_dd[g] = pdd;
+	}
+}
+
+static void *work(void *arg)
+{
+	worker *wk = arg;
+	job *j = wk->j;
+	for (;;) {
+		if (atomic_load(&j->cancel))
+			break;
+		size_t t = atomic_fetch_add(&j->next, 1);
+		if (t >= j->ntasks)
+			break;
+		run_task(wk, t);
+		atomic_fetch_add(&j->done, 1);
+	}
+	return NULL;
+}
+
+void vsx_map_free(vsx_map *m)
+{
+	free(m->p_avg);
+	free(m->p_dd);
+	m->p_avg = m->p_dd = NULL;
+}
+
+int vsx_map_run(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int naxes,
+		int nthreads, vsx_map_progress progress, void *ctx, vsx_err *e)
+{
+	int st = vsx_map_check(base, axes, naxes, e);
+	if (st)
+		return st;
+	memset(m, 0, sizeof *m);
+	m->naxes = naxes;
+	m->npoints = 1;
+	for (int i = 0; i < naxes; i++) {
+		m->axis[i] = axes[i];
+		m->npoints *= (size_t)axes[i].n;
+	}
+	job j;
+	memset(&j, 0, sizeof j);
+	j.m = m;
+	j.base = base;
+	j.ncombo = j.nstiff = 1;
+	for (int i = 0; i < naxes; i++) {
+		if (is_traj_key(axes[i].key)) {
+			j.tax[j.ntax++] = i;
+			j.ncombo *= (size_t)axes[i].n;
+		} else {
+			j.sax[j.nsax++] = i;
+			j.nstiff *= (size_t)axes[i].n;
+		}
+	}
+	if (nthreads <= 0) {
+		long c = sysconf(_SC_NPROCESSORS_ONLN);
+		nthreads = c > 0 ? (int)c : 1;
+	}
+	if (nthreads > MAX_THREADS)
+		nthreads = MAX_THREADS;
+	j.chunk = j.nstiff / (size_t)(8 * nthreads) + 1;
+	if (j.chunk < 256)
+		j.chunk = 256;
+	j.ntasks = j.ncombo * ((j.nstiff + j.chunk - 1) / j.chunk);
+
+	/* the trajectory and the sampling it needs: for sine the largest
+	 * amplitude of the grid needs the most samples */
+	vsx_traj *shape = malloc(sizeof *shape);
+	m->p_avg = malloc(sizeof(double) * m->npoints);
+	m->p_dd = malloc(sizeof(double) * m->npoints);
+	worker *wk = calloc((size_t)nthreads, sizeof *wk);
+	pthread_t *tid = calloc((size_t)nthreads, sizeof *tid);
+	if (!shape || !m->p_avg || !m->p_dd || !wk || !tid) {
+		st = vsx_err_set(e, VSX_ENOMEM, "out of memory for a grid of %zu points", m->npoints);
+		goto out;
+	}
+	vsx_params big = *base;
+	for (int i = 0; i < naxes; i++)
+		if (!strcmp(axes[i].key->name, "amp_deg"))
+			big.amp_deg = fmax(axes[i].from, axes[i].to);
+	if ((st = vsx_traj_init(shape, &big, e)))
+		goto out;
+	if (base->trajectory != VSX_TRAJ_SINE)
+		j.fixed_traj = shape;
+	int n = vsx_power_size(shape);
+	for (int t = 0; t < nthreads; t++) {
+		wk[t].j = &j;
+		wk[t].current = -1;
+		wk[t].w = vsx_power_alloc(n); /* FFTW plans: made before the threads run */
+		wk[t].scratch = wk[t].w ? malloc(sizeof(double) * (size_t)vsx_power_scratch_len(wk[t].w)) : NULL;
+		wk[t].traj = malloc(sizeof(vsx_traj));
+		if (!wk[t].w || !wk[t].scratch || !wk[t].traj) {
+			st = vsx_err_set(e, VSX_ENOMEM, "out of memory");
+			goto out;
+		}
+	}
+	int started = 0;
+	for (int t = 1; t < nthreads; t++) {
+		if (pthread_create(&tid[t], NULL, work, &wk[t]))
+			break;
+		started = t;
+	}
+	/* the calling thread works too, and reports progress */
+	for (;;) {
+		size_t t = atomic_fetch_add(&j.next, 1);
+		if (t >= j.ntasks || atomic_load(&j.cancel))
+			break;
+		run_task(&wk[0], t);
+		atomic_fetch_add(&j.done, 1);
+		if (progress && progress(ctx, atomic_load(&j.done) * m->npoints / j.ntasks, m->npoints))
+			atomic_store(&j.cancel, 1);
+	}
+	for (int t = 1; t <= started; t++)
+		pthread_join(tid[t], NULL);
+	if (atomic_load(&j.cancel))
+		st = vsx_err_set(e, VSX_EINVAL, "cancelled");
+out:
+	if (wk)
+		for (int t = 0; t < nthreads; t++) {
+			vsx_power_free(wk[t].w);
+			free(wk[t].scratch);
+			free(wk[t].traj);
+		}
+	free(wk);
+	free(tid);
+	free(shape);
+	if (st)
+		vsx_map_free(m);
+	return st;
+}

@@ -1,0 +1,354 @@
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "vsx/num.h"
+#include "vsx/params.h"
+
+#define OFF(f) offsetof(vsx_params, f)
+#define K_MAX 1e12
+#define MAP VSX_PF_MAPPABLE
+#define OPEN VSX_PF_MIN_OPEN
+
+const char *const vsx_topology_names[VSX_NTOPOLOGY] = {
+	"sea", "pea", "sopea", "sipea", "siopea"
+};
+const char *const vsx_traj_names[VSX_NTRAJ] = { "sine", "harmonics", "file" };
+
+/* name section unit type offset def min max lo hi flags help */
+const vsx_param_info vsx_param_table[] = {
+	{ "topology", "model", "", VSX_PT_TOPOLOGY, OFF(topology), 0, 0, 0, 0, 0, 0,
+	  "actuator topology: sea, pea, sopea, sipea or siopea" },
+	{ "k_s", "stiffness", "Nm/rad", VSX_PT_DOUBLE, OFF(k_s), 50, 0, K_MAX, 10, 750, OPEN | MAP,
+	  "serial stiffness between output and input inertia" },
+	{ "k_pi", "stiffness", "Nm/rad", VSX_PT_DOUBLE, OFF(k_pi), 50, 0, K_MAX, 10, 750, MAP,
+	  "input parallel stiffness (sipea, siopea)" },
+	{ "k_po", "stiffness", "Nm/rad", VSX_PT_DOUBLE, OFF(k_po), 50, 0, K_MAX, 10, 750, MAP,
+	  "output parallel stiffness (sopea, siopea)" },
+	{ "k_p", "stiffness", "Nm/rad", VSX_PT_DOUBLE, OFF(k_p), 50, 0, K_MAX, 10, 750, MAP,
+	  "parallel stiffness of the pea" },
+	{ "d_s", "damping", "Nm s/rad", VSX_PT_DOUBLE, OFF(d_s), 0, 0, 1e9, 0, 10, 0,
+	  "serial damping (transfer functions only)" },
+	{ "d_pi", "damping", "Nm s/rad", VSX_PT_DOUBLE, OFF(d_pi), 0, 0, 1e9, 0, 10, 0,
+	  "input parallel damping (transfer functions only)" },
+	{ "d_po", "damping", "Nm s/rad", VSX_PT_DOUBLE, OFF(d_po), 0, 0, 1e9, 0, 10, 0,
+	  "output parallel damping (transfer functions only)" },
+	{ "d_p", "damping", "Nm s/rad", VSX_PT_DOUBLE, OFF(d_p), 0, 0, 1e9, 0, 10, 0,
+	  "parallel damping of the pea (transfer functions only)" },
+	{ "m_o", "model", "kg", VSX_PT_DOUBLE, OFF(m_o), 6.81, 0, 1e6, 0, 20, 0,
+	  "output (link) mass" },
+	{ "g", "model", "m/s^2", VSX_PT_DOUBLE, OFF(g), 9.81, 0, 1e3, 0, 20, 0,
+	  "gravitational acceleration" },
+	{ "l", "model", "m", VSX_PT_DOUBLE, OFF(l), 0.35, 0, 1e3, 0, 1, 0,
+	  "distance from joint to the output's centre of mass" },
+	{ "I_o", "model", "kg m^2", VSX_PT_DOUBLE, OFF(I_o), 0.93, 0, 1e6, 0.1, 5, OPEN,
+	  "output (link) inertia" },
+	{ "I_i", "model", "kg m^2", VSX_PT_DOUBLE, OFF(I_i), 1.15, 0, 1e6, 0.1, 5, OPEN,
+	  "input (rotor) inertia reflected through the gear" },
+	{ "freq_hz", "trajectory", "Hz", VSX_PT_DOUBLE, OFF(freq_hz), 2.5, 0, 1e3, 0.1, 3.5, OPEN | MAP,
+	  "trajectory frequency (fundamental)" },
+	{ "amp_deg", "trajectory", "deg", VSX_PT_DOUBLE, OFF(amp_deg), 10, 0, 180, 1, 45, OPEN | MAP,
+	  "amplitude of the sine trajectory" },
+	{ "periods", "trajectory", "", VSX_PT_INT, OFF(periods), 5, 1, 1000, 1, 20, 0,
+	  "periods t_m spans (the orbit is periodic: sets e_cycle's span only)" },
+	{ "trajectory", "trajectory", "", VSX_PT_TRAJ, OFF(trajectory), 0, 0, 0, 0, 0, 0,
+	  "output trajectory: sine, harmonics or file" },
+	{ "harmonics", "trajectory", "deg/deg", VSX_PT_HARMONICS, OFF(n_harm), 0, 0, 0, 0, 0, 0,
+	  "AMP/PHASE,... amplitude and phase in deg of harmonics 1, 2, ..." },
+	{ "trajectory_file", "trajectory", "", VSX_PT_PATH, OFF(trajectory_file), 0, 0, 0, 0, 0, 0,
+	  "CSV of one period of q_o in deg (one value or time,value per line)" },
+	{ "gravity", "model", "", VSX_PT_BOOL, OFF(gravity), 1, 0, 1, 0, 1, 0,
+	  "gravity torque m_o g l sin(q_o) on the output: on or off" },
+	{ "input_inertia", "model", "", VSX_PT_BOOL, OFF(input_inertia), 1, 0, 1, 0, 1, 0,
+	  "input inertia I_i; off = ideal position source at the input" },
+};
+const size_t vsx_param_count = sizeof vsx_param_table / sizeof vsx_param_table[0];
+
+const vsx_param_info *vsx_param_find(const char *name)
+{
+	for (size_t i = 0; i < vsx_param_count; i++)
+		if (strcmp(vsx_param_table[i].name, name) == 0)
+			return &vsx_param_table[i];
+	return NULL;
+}
+
+static double *dptr(vsx_params *p, const vsx_param_info *pi)
+{
+	return (double *)((char *)p + pi->offset);
+}
+
+static int *iptr(vsx_params *p, const vsx_param_info *pi)
+{
+	return (int *)((char *)p + pi->offset);
+}
+
+void vsx_params_default(vsx_params *p)
+{
+	memset(p, 0, sizeof *p);
+	for (size_t i = 0; i < vsx_param_count; i++) {
+		const vsx_param_info *pi = &vsx_param_table[i];
+		if (pi->type == VSX_PT_DOUBLE)
+			*dptr(p, pi) = pi->def;
+		else if (pi->type == VSX_PT_INT || pi->type == VSX_PT_BOOL)
+			*iptr(p, pi) = (int)pi->def;
+	}
+	p->topology = VSX_SEA;
+	p->trajectory = VSX_TRAJ_SINE;
+	p->n_harm = 1;
+	p->harm_amp[0] = 10;
+	p->harm_phase[0] = 0;
+}
+
+static int range_err(const vsx_param_info *pi, const char *shown, vsx_err *e)
+{
+	char lo[VSX_NUM_BUF], hi[VSX_NUM_BUF];
+	vsx_fmt_double(lo, pi->min);
+	vsx_fmt_double(hi, pi->max);
+	const char *u = pi->unit[0] ? " " : "";
+	return vsx_err_set(e, VSX_ERANGE, "%s must be %s %s%s%s and <= %s%s%s, got %s",
+			   pi->name, (pi->flags & VSX_PF_MIN_OPEN) ? ">" : ">=", lo, u,
+			   pi->unit, hi, u, pi->unit, shown);
+}
+
+int vsx_param_set_double(vsx_params *p, const vsx_param_info *pi, double v,
+			 vsx_err *e)
+{
+	char shown[VSX_NUM_BUF];
+	vsx_fmt_double(shown, v);
+	if (pi->type != VSX_PT_DOUBLE && pi->type != VSX_PT_INT)
+		return vsx_err_set(e, VSX_EINVAL, "%s is not numeric", pi->name);
+	if (!isfinite(v))
+		return vsx_err_set(e, VSX_EINVAL, "%s must be a finite number, got %s",
+				   pi->name, shown);
+	int below = (pi->flags & VSX_PF_MIN_OPEN) ? v <= pi->min : v < pi->min;
+	if (below || v > pi->max)
+		return range_err(pi, shown, e);
+	if (pi->type == VSX_PT_INT) {
+		if (v != floor(v))
+			return vsx_err_set(e, VSX_EINVAL, "%s must be a whole number, got %s",
+					   pi->name, shown);
+		*iptr(p, pi) = (int)v;
+	} else {
+		*dptr(p, pi) = v;
+	}
+	return VSX_OK;
+}
+
+double vsx_param_get_double(const vsx_params *p, const vsx_param_info *pi)
+{
+	const char *base = (const char *)p + pi->offset;
+	switch (pi->type) {
+	case VSX_PT_DOUBLE: return *(const double *)base;
+	case VSX_PT_INT:
+	case VSX_PT_BOOL:
+	case VSX_PT_TOPOLOGY:
+	case VSX_PT_TRAJ: return *(const int *)base;
+	default: return NAN;
+	}
+}
+
+static int parse_choice(const char *v, const char *const *names, int n)
+{
+	for (int i = 0; i < n; i++)
+		if (strcasecmp(v, names[i]) == 0)
+			return i;
+	return -1;
+}
+
+static int parse_bool(const char *v)
+{
+	static const char *const yes[] = { "on", "1", "true", "yes" };
+	static const char *const no[] = { "off", "0", "false", "no" };
+	if (parse_choice(v, yes, 4) >= 0)
+		return 1;
+	if (parse_choice(v, no, 4) >= 0)
+		return 0;
+	return -1;
+}
+
+static int parse_harmonics(vsx_params *p, const char *v, vsx_err *e)
+{
+	double amp[VSX_HARM_MAX], ph[VSX_HARM_MAX];
+	int n = 0;
+	char buf[2048];
+	if (strlen(v) >= sizeof buf)
+		return vsx_err_set(e, VSX_ELIMIT, "harmonics: list longer than %zu characters",
+				   sizeof buf - 1);
+	strcpy(buf, v);
+	char *save = NULL;
+	for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+		if (n == VSX_HARM_MAX)
+			return vsx_err_set(e, VSX_ELIMIT, "harmonics: at most %d entries",
+					   VSX_HARM_MAX);
+		char *slash = strchr(tok, '/');
+		if (slash)
+			*slash = '\0';
+		if (vsx_parse_double(tok, &amp[n]) ||
+		    (slash && vsx_parse_double(slash + 1, &ph[n])))
+			return vsx_err_set(e, VSX_EINVAL,
+					   "harmonics: entry %d must be AMP or AMP/PHASE in deg, got '%s'",
+					   n + 1, tok);
+		if (!slash)
+			ph[n] = 0;
+		if (fabs(amp[n]) > 180)
+			return vsx_err_set(e, VSX_ERANGE,
+					   "harmonics: amplitude of entry %d must be within +-180 deg", n + 1);
+		n++;
+	}
+	if (n == 0)
+		return vsx_err_set(e, VSX_EINVAL, "harmonics: empty list");
+	p->n_harm = n;
+	memcpy(p->harm_amp, amp, sizeof amp[0] * (size_t)n);
+	memcpy(p->harm_phase, ph, sizeof ph[0] * (size_t)n);
+	return VSX_OK;
+}
+
+int vsx_param_set(vsx_params *p, const char *name, const char *value, vsx_err *e)
+{
+	const vsx_param_info *pi = vsx_param_find(name);
+	if (!pi)
+		return vsx_err_set(e, VSX_EUNKNOWN, "unknown key '%s'", name);
+	while (*value == ' ' || *value == '\t')
+		value++;
+	int c;
+	double d;
+	long l;
+	switch (pi->type) {
+	case VSX_PT_DOUBLE:
+		if (vsx_parse_double(value, &d))
+			return vsx_err_set(e, VSX_EINVAL, "%s must be a finite number, got '%s'",
+					   name, value);
+		return vsx_param_set_double(p, pi, d, e);
+	case VSX_PT_INT:
+		if (vsx_parse_int(value, &l))
+			return vsx_err_set(e, VSX_EINVAL, "%s must be a whole number, got '%s'",
+					   name, value);
+		if (l < (long)pi->min || l > (long)pi->max)
+			return vsx_err_set(e, VSX_ERANGE, "%s must be >= %g and <= %g, got '%s'",
+					   name, pi->min, pi->max, value);
+		*iptr(p, pi) = (int)l;
+		return VSX_OK;
+	case VSX_PT_BOOL:
+		if ((c = parse_bool(value)) < 0)
+			return vsx_err_set(e, VSX_EINVAL, "%s must be on or off, got '%s'",
+					   name, value);
+		*iptr(p, pi) = c;
+		return VSX_OK;
+	case VSX_PT_TOPOLOGY:
+		if ((c = parse_choice(value, vsx_topology_names, VSX_NTOPOLOGY)) < 0)
+			return vsx_err_set(e, VSX_EINVAL,
+					   "topology must be sea, pea, sopea, sipea or siopea, got '%s'",
+					   value);
+		p->topology = (vsx_topology)c;
+		return VSX_OK;
+	case VSX_PT_TRAJ:
+		if ((c = parse_choice(value, vsx_traj_names, VSX_NTRAJ)) < 0)
+			return vsx_err_set(e, VSX_EINVAL,
+					   "trajectory must be sine, harmonics or file, got '%s'", value);
+		p->trajectory = (vsx_traj_kind)c;
+		return VSX_OK;
+	case VSX_PT_HARMONICS:
+		return parse_harmonics(p, value, e);
+	case VSX_PT_PATH:
+		if (strlen(value) >= sizeof p->trajectory_file)
+			return vsx_err_set(e, VSX_ELIMIT, "%s: path longer than %zu characters",
+					   name, sizeof p->trajectory_file - 1);
+		strcpy(p->trajectory_file, value);
+		return VSX_OK;
+	}
+	return vsx_err_set(e, VSX_EINVAL, "%s: unsupported type", name);
+}
+
+int vsx_param_assign(vsx_params *p, const char *assignment, vsx_err *e)
+{
+	const char *eq = strchr(assignment, '=');
+	if (!eq)
+		return vsx_err_set(e, VSX_EINVAL, "expected KEY=VALUE, got '%s'", assignment);
+	char key[64];
+	size_t n = (size_t)(eq - assignment);
+	while (n > 0 && (assignment[n - 1] == ' ' || assignment[n - 1] == '\t'))
+		n--;
+	if (n == 0 || n >= sizeof key)
+		return vsx_err_set(e, VSX_EUNKNOWN, "unknown key '%.*s'", (int)(n > 60 ? 60 : n),
+				   assignment);
+	memcpy(key, assignment, n);
+	key[n] = '\0';
+	return vsx_param_set(p, key, eq + 1, e);
+}
+
+void vsx_param_format(const vsx_params *p, const vsx_param_info *pi, char *buf, size_t len)
+{
+	char num[VSX_NUM_BUF];
+	switch (pi->type) {
+	case VSX_PT_DOUBLE:
+		vsx_fmt_double(num, vsx_param_get_double(p, pi));
+		snprintf(buf, len, "%s", num);
+		break;
+	case VSX_PT_INT:
+		snprintf(buf, len, "%d", (int)vsx_param_get_double(p, pi));
+		break;
+	case VSX_PT_BOOL:
+		snprintf(buf, len, "%s", vsx_param_get_double(p, pi) != 0 ? "on" : "off");
+		break;
+	case VSX_PT_TOPOLOGY:
+		snprintf(buf, len, "%s", vsx_topology_names[p->topology]);
+		break;
+	case VSX_PT_TRAJ:
+		snprintf(buf, len, "%s", vsx_traj_names[p->trajectory]);
+		break;
+	case VSX_PT_HARMONICS: {
+		size_t used = 0;
+		buf[0] = '\0';
+		for (int h = 0; h < p->n_harm && used + 1 < len; h++) {
+			char a[VSX_NUM_BUF], ph[VSX_NUM_BUF];
+			vsx_fmt_double(a, p->harm_amp[h]);
+			vsx_fmt_double(ph, p->harm_phase[h]);
+			int w = snprintf(buf + used, len - used, "%s%s/%s", h ? ", " : "", a, ph);
+			if (w < 0)
+				break;
+			used += (size_t)w;
+		}
+		break;
+	}
+	case VSX_PT_PATH:
+		snprintf(buf, len, "%s", p->trajectory_file);
+		break;
+	}
+}
+
+int vsx_topology_has_series(vsx_topology t)
+{
+	return t != VSX_PEA;
+}
+
+int vsx_param_applies(const vsx_params *p, const vsx_param_info *pi)
+{
+	const char *n = pi->name;
+	vsx_topology t = p->topology;
+	if (!strcmp(n, "k_s") || !strcmp(n, "d_s"))
+		return t != VSX_PEA;
+	if (!strcmp(n, "k_pi") || !strcmp(n, "d_pi"))
+		return t == VSX_SIPEA || t == VSX_SIOPEA;
+	if (!strcmp(n, "k_po") || !strcmp(n, "d_po"))
+		return t == VSX_SOPEA || t == VSX_SIOPEA;
+	if (!strcmp(n, "k_p") || !strcmp(n, "d_p"))
+		return t == VSX_PEA;
+	if (!strcmp(n, "amp_deg"))
+		return p->trajectory == VSX_TRAJ_SINE;
+	if (!strcmp(n, "harmonics"))
+		return p->trajectory == VSX_TRAJ_HARMONICS;
+	if (!strcmp(n, "trajectory_file"))
+		return p->trajectory == VSX_TRAJ_FILE;
+	return 1;
+}
+
+int vsx_params_check(const vsx_params *p, vsx_err *e)
+{
+	if (p->trajectory == VSX_TRAJ_FILE && !p->trajectory_file[0])
+		return vsx_err_set(e, VSX_EINVAL, "trajectory = file needs trajectory_file");
+	if (p->trajectory == VSX_TRAJ_HARMONICS && p->n_harm < 1)
+		return vsx_err_set(e, VSX_EINVAL, "trajectory = harmonics needs harmonics");
+	return VSX_OK;
+}

@@ -1,0 +1,353 @@
+#include <errno.h>
+#include <fcntl.h>
+#include <ini.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "vsx/num.h"
+#include "vsx/preset.h"
+
+#ifndef VSX_VERSION
+#define VSX_VERSION "dev"
+#endif
+
+void vsx_output_default(vsx_output *o)
+{
+	memset(o, 0, sizeof *o);
+	o->bode_from = 0.1;
+	o->bode_to = 10;
+	o->bode_points = 400;
+	o->laws_from = 0.1;
+	o->laws_to = 3.5;
+	o->laws_points = 400;
+}
+
+typedef struct {
+	FILE *fp;
+	const char *path;
+	char dir[VSX_PATH_MAX];
+	int lineno;
+	int failed;       /* message already in e */
+	vsx_params *p;
+	vsx_output *out;
+	vsx_preset_info *info;
+	vsx_err *e;
+	int nkeys;
+	char seen[64][48];
+	int nseen;
+	int in_header;
+} reader;
+
+/* fgets-like, counting lines; refuses overlong lines and NUL bytes */
+static char *read_line(char *str, int num, void *stream)
+{
+	reader *r = stream;
+	int n = 0, c;
+	if (r->failed)
+		return NULL;
+	while ((c = getc(r->fp)) != EOF) {
+		if (c == '\0') {
+			r->failed = 1;
+			vsx_err_set(r->e, VSX_EFORMAT, "%s:%d: binary data (NUL byte), not a preset",
+				    r->path, r->lineno + 1);
+			return NULL;
+		}
+		if (n >= num - 2) {
+			r->failed = 1;
+			vsx_err_set(r->e, VSX_EFORMAT, "%s:%d: line longer than %d characters",
+				    r->path, r->lineno + 1, num - 3);
+			return NULL;
+		}
+		str[n++] = (char)c;
+		if (c == '\n')
+			break;
+	}
+	if (n == 0)
+		return NULL;
+	str[n] = '\0';
+	r->lineno++;
+	/* the first comment lines describe the preset */
+	if (r->in_header && r->info) {
+		const char *s = str;
+		while (*s == ' ' || *s == '\t')
+			s++;
+		if (*s == '#' || *s == ';') {
+			if (!r->info->description[0]) {
+				s++;
+				while (*s == ' ' || *s == '#')
+					s++;
+				snprintf(r->info->description, sizeof r->info->description, "%s", s);
+				r->info->description[strcspn(r->info->description, "\r\n")] = '\0';
+			}
+		} else if (*s != '\n' && *s != '\r' && *s) {
+			r->in_header = 0;
+		}
+	}
+	return str;
+}
+
+static int fail(reader *r, int status, const char *msg)
+{
+	r->failed = 1;
+	vsx_err_set(r->e, status, "%s:%d: %s", r->path, r->lineno, msg);
+	return 0;
+}
+
+static int output_key(reader *r, const char *name, const char *value)
+{
+	vsx_output *o = r->out;
+	vsx_output dummy;
+	char msg[400];
+	double d;
+	long l;
+	if (!o)
+		o = &dummy;
+	if (!strcmp(name, "outputs")) {
+		char buf[256];
+		snprintf(buf, sizeof buf, "%s", value);
+		o->kinds = 0;
+		char *save = NULL;
+		for (char *t = strtok_r(buf, ", \t", &save); t; t = strtok_r(NULL, ", \t", &save)) {
+			if (!strcmp(t, "report"))
+				o->kinds |= VSX_OUT_REPORT;
+			else if (!strcmp(t, "bode"))
+				o->kinds |= VSX_OUT_BODE;
+			else if (!strcmp(t, "map"))
+				o->kinds |= VSX_OUT_MAP;
+			else if (!strcmp(t, "laws"))
+				o->kinds |= VSX_OUT_LAWS;
+			else {
+				snprintf(msg, sizeof msg,
+					 "outputs: unknown output '%.40s' (report, bode, map, laws)", t);
+				return fail(r, VSX_EINVAL, msg);
+			}
+		}
+		return 1;
+	}
+	if (!strcmp(name, "format")) {
+		if (strcmp(value, "csv") && strcmp(value, "tsv"))
+			return fail(r, VSX_EINVAL, "format must be tsv or csv");
+		o->csv = !strcmp(value, "csv");
+		return 1;
+	}
+	struct { const char *k; double *d; } dk[] = {
+		{ "bode_from", &o->bode_from }, { "bode_to", &o->bode_to },
+		{ "laws_from", &o->laws_from }, { "laws_to", &o->laws_to },
+	};
+	for (size_t i = 0; i < sizeof dk / sizeof dk[0]; i++)
+		if (!strcmp(name, dk[i].k)) {
+			if (vsx_parse_double(value, &d) || d <= 0) {
+				snprintf(msg, sizeof msg, "%s must be a frequency > 0 Hz, got '%.40s'",
+					 name, value);
+				return fail(r, VSX_EINVAL, msg);
+			}
+			*dk[i].d = d;
+			return 1;
+		}
+	struct { const char *k; int *n; } ik[] = {
+		{ "bode_points", &o->bode_points }, { "laws_points", &o->laws_points },
+	};
+	for (size_t i = 0; i < sizeof ik / sizeof ik[0]; i++)
+		if (!strcmp(name, ik[i].k)) {
+			if (vsx_parse_int(value, &l) || l < 1 || l > 1000000) {
+				snprintf(msg, sizeof msg, "%s must be a whole number from 1 to 1000000, got '%.40s'",
+					 name, value);
+				return fail(r, VSX_EINVAL, msg);
+			}
+			*ik[i].n = (int)l;
+			return 1;
+		}
+	const char *axes[3] = { "map_x", "map_y", "map_z" };
+	for (int i = 0; i < 3; i++)
+		if (!strcmp(name, axes[i])) {
+			if (strlen(value) >= sizeof o->map_axis[i])
+				return fail(r, VSX_ELIMIT, "map axis spec too long");
+			strcpy(o->map_axis[i], value);
+			return 1;
+		}
+	snprintf(msg, sizeof msg, "unknown key '%.60s' in [output]", name);
+	return fail(r, VSX_EUNKNOWN, msg);
+}
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+	reader *r = user;
+	char msg[600];
+	if (r->failed)
+		return 0;
+	for (int i = 0; i < r->nseen; i++)
+		if (!strcmp(r->seen[i], name) && strcmp(name, "version")) {
+			snprintf(msg, sizeof msg, "duplicate key '%.40s'", name);
+			return fail(r, VSX_EINVAL, msg);
+		}
+	if (r->nseen < 64)
+		snprintf(r->seen[r->nseen++], sizeof r->seen[0], "%s", name);
+	r->nkeys++;
+	if (!section[0] || !strcmp(name, "version")) {
+		long v;
+		if (strcmp(name, "version")) {
+			snprintf(msg, sizeof msg, "key '%.40s' outside a section", name);
+			return fail(r, VSX_EFORMAT, msg);
+		}
+		if (vsx_parse_int(value, &v) || v < 1) {
+			snprintf(msg, sizeof msg, "version must be a whole number >= 1, got '%.40s'", value);
+			return fail(r, VSX_EINVAL, msg);
+		}
+		if (v > VSX_PRESET_VERSION) {
+			snprintf(msg, sizeof msg,
+				 "preset version %ld is newer than this vsx reads (%d); upgrade vsx", v,
+				 VSX_PRESET_VERSION);
+			return fail(r, VSX_EFORMAT, msg);
+		}
+		if (r->info)
+			r->info->version = (int)v;
+		return 1;
+	}
+	if (!strcmp(section, "output"))
+		return output_key(r, name, value);
+	const vsx_param_info *pi = vsx_param_find(name);
+	if (!pi) {
+		snprintf(msg, sizeof msg, "unknown key '%.60s'", name);
+		return fail(r, VSX_EUNKNOWN, msg);
+	}
+	if (strcmp(pi->section, section)) {
+		snprintf(msg, sizeof msg, "key '%s' belongs in [%s], not [%.40s]", name, pi->section,
+			 section);
+		return fail(r, VSX_EFORMAT, msg);
+	}
+	char path[VSX_PATH_MAX];
+	if (pi->type == VSX_PT_PATH && value[0] && value[0] != '/' && r->dir[0]) {
+		if ((size_t)snprintf(path, sizeof path, "%s/%s", r->dir, value) >= sizeof path)
+			return fail(r, VSX_ELIMIT, "trajectory_file: path too long");
+		value = path;
+	}
+	vsx_err e;
+	int st = vsx_param_set(r->p, name, value, &e);
+	if (st)
+		return fail(r, st, e.msg);
+	return 1;
+}
+
+static const char *const sections[] = { "model", "stiffness", "damping", "trajectory", "output" };
+
+int vsx_preset_read(const char *path, vsx_params *p, vsx_output *out, vsx_preset_info *info,
+		    vsx_err *e)
+{
+	struct stat st;
+	if (stat(path, &st))
+		return vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno));
+	if (S_ISDIR(st.st_mode))
+		return vsx_err_set(e, VSX_EIO, "%s: is a directory, not a preset", path);
+	if (!S_ISREG(st.st_mode))
+		return vsx_err_set(e, VSX_EIO, "%s: not a regular file", path);
+	FILE *fp = fopen(path, "r");
+	if (!fp)
+		return vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno));
+	reader r;
+	memset(&r, 0, sizeof r);
+	r.fp = fp;
+	r.path = path;
+	r.p = p;
+	r.out = out;
+	r.info = info;
+	r.e = e;
+	r.in_header = 1;
+	if (info)
+		memset(info, 0, sizeof *info);
+	const char *slash = strrchr(path, '/');
+	if (slash && (size_t)(slash - path) < sizeof r.dir)
+		snprintf(r.dir, sizeof r.dir, "%.*s", (int)(slash - path), path);
+	ini_stop_on_first_error = 1;
+	ini_allow_multiline = 0;
+	ini_max_line = VSX_PRESET_MAX_LINE;
+	int rc = ini_parse_stream(read_line, &r, handler, &r);
+	if (!r.failed && ferror(fp))
+		vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno)), r.failed = VSX_EIO;
+	fclose(fp);
+	if (r.failed)
+		return e ? (strstr(e->msg, "unknown key") ? VSX_EUNKNOWN : VSX_EFORMAT) : VSX_EFORMAT;
+	if (rc > 0)
+		return vsx_err_set(e, VSX_EFORMAT, "%s:%d: expected KEY = VALUE or [section]", path, rc);
+	if (rc < 0)
+		return vsx_err_set(e, VSX_EIO, "%s: cannot read", path);
+	if (r.nkeys == 0)
+		return vsx_err_set(e, VSX_EFORMAT, "%s: empty preset (no KEY = VALUE lines)", path);
+	(void)sections;
+	vsx_err ce;
+	if (vsx_params_check(p, &ce))
+		return vsx_err_set(e, VSX_EINVAL, "%s: %s", path, ce.msg);
+	return VSX_OK;
+}
+
+static int write_all(FILE *fp, const vsx_params *p, const char *description)
+{
+	fprintf(fp, "# %s\n", description && description[0] ? description : "vsx preset");
+	fprintf(fp, "# written by vsx %s; keys as for -s, see vsx(1)\n\n", VSX_VERSION);
+	fprintf(fp, "version = %d\n", VSX_PRESET_VERSION);
+	for (int s = 0; s < 4; s++) {
+		fprintf(fp, "\n[%s]\n", sections[s]);
+		for (size_t i = 0; i < vsx_param_count; i++) {
+			const vsx_param_info *pi = &vsx_param_table[i];
+			if (strcmp(pi->section, sections[s]))
+				continue;
+			char val[2048];
+			vsx_param_format(p, pi, val, sizeof val);
+			if (pi->type == VSX_PT_PATH && !val[0])
+				continue;
+			fprintf(fp, "; %s%s%s%s\n%s = %s\n", pi->help, pi->unit[0] ? " [" : "",
+				pi->unit, pi->unit[0] ? "]" : "", pi->name, val);
+		}
+	}
+	return fflush(fp) == 0 && !ferror(fp);
+}
+
+int vsx_preset_write(const char *path, const vsx_params *p, const char *description, vsx_err *e)
+{
+	char tmp[VSX_PATH_MAX + 16];
+	if ((size_t)snprintf(tmp, sizeof tmp, "%s.XXXXXX", path) >= sizeof tmp)
+		return vsx_err_set(e, VSX_ELIMIT, "%s: path too long", path);
+	int fd = mkstemp(tmp);
+	if (fd < 0)
+		return vsx_err_set(e, VSX_EIO, "cannot save %s: %s", path, strerror(errno));
+	FILE *fp = fdopen(fd, "w");
+	if (!fp) {
+		int err = errno;
+		close(fd);
+		unlink(tmp);
+		return vsx_err_set(e, VSX_EIO, "cannot save %s: %s", path, strerror(err));
+	}
+	struct stat old;
+	fchmod(fd, stat(path, &old) == 0 ? (old.st_mode & 07777) : 0644);
+	int ok = write_all(fp, p, description);
+	int err = ok ? 0 : (errno ? errno : EIO);
+	if (ok && fsync(fd)) {
+		ok = 0;
+		err = errno;
+	}
+	if (fclose(fp) && ok) {
+		ok = 0;
+		err = errno;
+	}
+	if (ok && rename(tmp, path)) {
+		ok = 0;
+		err = errno;
+	}
+	if (!ok) {
+		unlink(tmp);
+		return vsx_err_set(e, VSX_EIO, "cannot save %s: %s (the old file is untouched)", path,
+				   strerror(err));
+	}
+	/* make the rename itself durable */
+	char dir[VSX_PATH_MAX];
+	const char *slash = strrchr(path, '/');
+	snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - path) : 1, slash ? path : ".");
+	int dfd = open(dir[0] ? dir : "/", O_RDONLY);
+	if (dfd >= 0) {
+		fsync(dfd);
+		close(dfd);
+	}
+	return VSX_OK;
+}
