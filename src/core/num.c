@@ -1,4 +1,5 @@
 #include <ctype.h>
+#include <stdint.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -50,6 +51,13 @@ int vsx_parse_int(const char *s, long *out)
 	return 0;
 }
 
+static const unsigned long long p10[20] = {
+	1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL, 10000000ULL,
+	100000000ULL, 1000000000ULL, 10000000000ULL, 100000000000ULL, 1000000000000ULL,
+	10000000000000ULL, 100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
+	100000000000000000ULL, 1000000000000000000ULL, 10000000000000000000ULL
+};
+
 #ifdef __SIZEOF_INT128__
 __extension__ typedef unsigned __int128 u128;
 
@@ -58,11 +66,15 @@ __extension__ typedef unsigned __int128 u128;
  * kept when |m 10^-k - v| is below half an ulp. */
 static int exact_digits(double v, unsigned long long *mout, int *eout)
 {
-	int E2;
-	double fr = frexp(v, &E2); /* v = fr 2^E2, fr in [0.5, 1) */
-	unsigned long long M = (unsigned long long)ldexp(fr, 53);
-	int E = E2 - 53;
-	int e = (int)floor(log10(v));
+	uint64_t bits;
+	memcpy(&bits, &v, sizeof bits);
+	int be = (int)((bits >> 52) & 0x7ff);
+	if (be == 0)
+		return -1; /* subnormal: not in range anyway */
+	unsigned long long M = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
+	int E = be - 1075;
+	/* floor(log10(v)) or one less: log10(2) ~ 78913 / 2^18 */
+	int e = ((E + 52) * 78913) >> 18;
 	static const unsigned long long p5[28] = {
 		1ULL, 5ULL, 25ULL, 125ULL, 625ULL, 3125ULL, 15625ULL, 78125ULL, 390625ULL,
 		1953125ULL, 9765625ULL, 48828125ULL, 244140625ULL, 1220703125ULL,
@@ -85,10 +97,7 @@ static int exact_digits(double v, unsigned long long *mout, int *eout)
 				r = 0;
 			if (r > half || (r == half && (q & 1)))
 				q++;
-			unsigned long long lo = 1, hi;
-			for (int i = 1; i < prec; i++)
-				lo *= 10;
-			hi = lo * 10;
+			unsigned long long lo = p10[prec - 1], hi = p10[prec];
 			if (q >= hi) {
 				e++;
 				continue;
@@ -131,13 +140,24 @@ int vsx_fmt_double(char *buf, double v)
 #else
 	goto slow;
 #endif
-	char d[24];
-	int nd = 0;
-	for (unsigned long long t = m; t; t /= 10)
-		d[nd++] = (char)('0' + t % 10);
-	int lo = 0; /* d holds the digits reversed; skip trailing zeros */
-	while (lo < nd - 1 && d[lo] == '0')
-		lo++;
+	static const char pairs[] =
+		"00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+		"40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+		"8081828384858687888990919293949596979899";
+	char d[24], *end = d + sizeof d, *q = end;
+	while (m % 10 == 0)
+		m /= 10;
+	for (; m >= 100; m /= 100) {
+		q -= 2;
+		memcpy(q, pairs + 2 * (m % 100), 2);
+	}
+	if (m >= 10) {
+		q -= 2;
+		memcpy(q, pairs + 2 * m, 2);
+	} else {
+		*--q = (char)('0' + m);
+	}
+	int nd = (int)(end - q); /* significant digits, first at q */
 	char *o = buf;
 	if (v < 0)
 		*o++ = '-';
@@ -146,14 +166,19 @@ int vsx_fmt_double(char *buf, double v)
 		*o++ = '.';
 		for (int z = -1; z > e; z--)
 			*o++ = '0';
-		for (int i = nd - 1; i >= lo; i--)
-			*o++ = d[i];
+		memcpy(o, q, (size_t)nd);
+		o += nd;
+	} else if (nd <= e + 1) {
+		memcpy(o, q, (size_t)nd);
+		o += nd;
+		for (int z = nd; z <= e; z++)
+			*o++ = '0';
 	} else {
-		for (int i = nd - 1, pos = 0; i >= lo || pos <= e; i--, pos++) {
-			if (pos == e + 1)
-				*o++ = '.';
-			*o++ = i >= lo ? d[i] : '0';
-		}
+		memcpy(o, q, (size_t)e + 1);
+		o += e + 1;
+		*o++ = '.';
+		memcpy(o, q + e + 1, (size_t)(nd - e - 1));
+		o += nd - e - 1;
 	}
 	*o = '\0';
 	return (int)(o - buf);

@@ -104,8 +104,8 @@ void vsx_params_default(vsx_params *p)
 static int range_err(const vsx_param_info *pi, const char *shown, vsx_err *e)
 {
 	char lo[VSX_NUM_BUF], hi[VSX_NUM_BUF];
-	vsx_fmt_double(lo, pi->min);
-	vsx_fmt_double(hi, pi->max);
+	snprintf(lo, sizeof lo, "%g", pi->min);
+	snprintf(hi, sizeof hi, "%g", pi->max);
 	const char *u = pi->unit[0] ? " " : "";
 	return vsx_err_set(e, VSX_ERANGE, "%s must be %s %s%s%s and <= %s%s%s, got %s",
 			   pi->name, (pi->flags & VSX_PF_MIN_OPEN) ? ">" : ">=", lo, u,
