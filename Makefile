@@ -68,11 +68,11 @@ run: all
 
 # the whole suite: unit tests (cmocka), command-line tests, man page lint
 check: test-deps all $(UNIT_BIN)
-	@scripts/run-tests.sh $(UNIT_BIN)
+	@B=$(B) scripts/run-tests.sh $(UNIT_BIN)
 
 bench: all
 	@scripts/deps.sh bench
-	bench/map_vs_numpy.sh
+	bench/map_vs_numpy.sh $(B)/vsx
 
 install: all
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANPREFIX)/man1 $(DESTDIR)$(DATADIR)/presets

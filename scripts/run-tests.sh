@@ -8,23 +8,24 @@ failed=""
 run() {
 	name=$1
 	shift
-	if "$@" >"build/test-logs/$name.log" 2>&1; then
+	if "$@" >"$B/test-logs/$name.log" 2>&1; then
 		pass=$((pass + 1))
 		echo "ok   $name"
 	else
 		fail=$((fail + 1))
 		failed="$failed $name"
 		echo "FAIL $name"
-		sed 's/^/    /' "build/test-logs/$name.log" | tail -40
+		sed 's/^/    /' "$B/test-logs/$name.log" | tail -40
 	fi
 }
-mkdir -p build/test-logs
+B=${B:-build}
+mkdir -p "$B/test-logs"
 for t in "$@"; do
 	run "unit/$(basename "$t")" "$t"
 done
 for t in tests/cli/*.sh; do
 	[ -e "$t" ] || continue
-	run "cli/$(basename "$t" .sh)" sh "$t" build/vsx
+	run "cli/$(basename "$t" .sh)" sh "$t" "$B/vsx"
 done
 if [ -f man/vsx.1 ]; then
 	run man-lint sh -c 'out=$(mandoc -Tlint -W warning man/vsx.1 2>&1); echo "$out"; [ -z "$out" ]'

@@ -17,4 +17,10 @@ typedef struct {
  * the position source the natural law is that of q_o/q_i. */
 void vsx_laws_at(const vsx_model *m, double f_hz, vsx_laws *out);
 
+/* Values of one stiffness key ("k_s", "k_pi", "k_po", "k_p") that put
+ * a characteristic frequency of the model at f_hz, the model's other
+ * springs fixed: antiresonance first, then natural frequency; NAN
+ * where none is positive. Returns how many entries were written. */
+int vsx_laws_candidates(const vsx_model *m, const char *key, double f_hz, double *out, int max);
+
 #endif

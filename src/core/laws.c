@@ -1,4 +1,5 @@
 #include <math.h>
+#include <string.h>
 
 #include "vsx/laws.h"
 
@@ -29,4 +30,35 @@ void vsx_laws_at(const vsx_model *m, double f_hz, vsx_laws *out)
 		break;
 	}
 	}
+}
+
+int vsx_laws_candidates(const vsx_model *m, const char *key, double f_hz, double *out, int max)
+{
+	double w2 = pow(2 * M_PI * f_hz, 2), c[2] = { NAN, NAN };
+	int n = 0;
+	vsx_laws l;
+	vsx_laws_at(m, f_hz, &l);
+	if (m->kind == VSX_MODEL_SINGLE) {
+		if (!strcmp(key, "k_p"))
+			c[n++] = l.k_p_natural;
+	} else if (!strcmp(key, "k_s")) {
+		c[n++] = l.k_s_antiresonance;
+		c[n++] = l.k_s_natural;
+	} else if (m->kind == VSX_MODEL_POS_SOURCE) {
+		if (!strcmp(key, "k_po"))
+			c[n++] = positive(m->I_o * w2 - m->G - m->k_s);
+	} else if (!strcmp(key, "k_pi")) {
+		/* (k11 - I_o w^2)(k_s + k_pi - I_i w^2) = k_s^2 */
+		double k11 = m->k_s + m->k_po + m->G;
+		c[n++] = positive(m->k_s * m->k_s / (k11 - m->I_o * w2) - m->k_s + m->I_i * w2);
+	} else if (!strcmp(key, "k_po")) {
+		double k22 = m->k_s + m->k_pi;
+		c[n++] = positive(m->I_o * w2 - m->G - m->k_s);
+		c[n++] = positive(m->k_s * m->k_s / (k22 - m->I_i * w2) - m->k_s - m->G + m->I_o * w2);
+	}
+	if (n > max)
+		n = max;
+	for (int i = 0; i < n; i++)
+		out[i] = c[i];
+	return n;
 }
