@@ -21,7 +21,10 @@ int vsx_traj_init(vsx_traj *tr, const vsx_params *p, vsx_err *e);
 
 /* Reads one period of q_o in degrees: one value per line, or the last
  * field of "time,value" lines; '#' comments, blank lines and a header
- * line are skipped. Samples are uniform, the period's end not repeated. */
+ * line are skipped. Samples are uniform, the period's end not repeated.
+ * The samples are taken as their Fourier series; terms below 1e-12 of
+ * the largest are dropped as rounding noise (noise above that is
+ * differentiated four times by the power: supply smooth data). */
 int vsx_traj_read_csv(vsx_traj *tr, const char *path, vsx_err *e);
 
 /* Peak |q_o| in rad, sampled finely. */

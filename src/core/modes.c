@@ -29,6 +29,12 @@ void vsx_modes_eig2(const vsx_model *m, vsx_eig2 *e)
 		e->a_minus[1] = -s;
 		e->b_minus[1] = -cc;
 	}
+	/* far from a and b the plain difference is exact to rounding (and
+	 * exactly a, b for a rigid-body mode) */
+	if (e->lam1 <= 0.5 * a)
+		e->a_minus[0] = a - e->lam1;
+	if (e->lam1 <= 0.5 * b)
+		e->b_minus[0] = b - e->lam1;
 }
 
 void vsx_modes_compute(const vsx_model *m, vsx_modes *out)

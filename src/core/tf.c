@@ -91,6 +91,13 @@ static void set_poly_roots(vsx_tf *tf)
 	tf->n_zeros = vsx_poly_roots(tf->deg_num, cn, tf->zeros);
 	tf->n_poles = vsx_poly_roots(tf->deg_den, cd, tf->poles);
 	tf->gain = cn[tf->deg_num] / cd[tf->deg_den];
+	if (tf->deg_den == 2 && tf->den[1] == 0) {
+		/* undamped: the same expression as vsx_modes, so that f_n1 from
+		 * a report lands exactly on the pole */
+		double fn = sqrt(tf->den[0] / tf->den[2]) / TAU;
+		tf->poles[0] = I * fn;
+		tf->poles[1] = -I * fn;
+	}
 }
 
 /* undamped: exact imaginary-axis roots from the eigenvalues */

@@ -145,10 +145,25 @@ int vsx_traj_read_csv(vsx_traj *tr, const char *path, vsx_err *e)
 	fftw_execute(plan);
 	tr->c0 = S[0][0] / n * DEG;
 	tr->nh = nh;
+	double top = fabs(tr->c0);
 	for (int k = 1; k <= nh; k++) {
 		tr->a[k - 1] = 2 * S[k][0] / n * DEG;
 		tr->b[k - 1] = -2 * S[k][1] / n * DEG;
+		top = fmax(top, hypot(tr->a[k - 1], tr->b[k - 1]));
 	}
+	/* rounding noise of the file would be differentiated four times:
+	 * terms below 1e-12 of the largest are taken as zero */
+	double floor_ = 1e-12 * top;
+	if (fabs(tr->c0) < floor_)
+		tr->c0 = 0;
+	for (int k = 1; k <= nh; k++) {
+		if (fabs(tr->a[k - 1]) < floor_)
+			tr->a[k - 1] = 0;
+		if (fabs(tr->b[k - 1]) < floor_)
+			tr->b[k - 1] = 0;
+	}
+	while (tr->nh > 1 && tr->a[tr->nh - 1] == 0 && tr->b[tr->nh - 1] == 0)
+		tr->nh--;
 	fftw_destroy_plan(plan);
 	fftw_free(S);
 	free(v);
