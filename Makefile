@@ -36,7 +36,7 @@ endif
 TUI_CFLAGS = $(if $(TUI_PKGS),$(shell $(PKG_CONFIG) --cflags $(TUI_PKGS) 2>/dev/null))
 TUI_LIBS = $(if $(TUI_PKGS),$(shell $(PKG_CONFIG) --libs $(TUI_PKGS) 2>/dev/null))
 
-.PHONY: all deps test-deps run check unit cli-tests lint-man bench install uninstall clean
+.PHONY: FORCE all deps test-deps run check unit cli-tests lint-man bench install uninstall clean
 
 all: deps $(B)/vsx
 
@@ -46,7 +46,15 @@ deps:
 test-deps:
 	@scripts/deps.sh test
 
-$(B)/%.o: %.c $(wildcard include/vsx/*.h) $(wildcard src/*/*.h)
+# objects follow the flags too (PREFIX is compiled in)
+$(B)/.flags: FORCE
+	@mkdir -p $(B)
+	@echo '$(ALL_CFLAGS) $(PC_CFLAGS) $(TUI_CFLAGS)' | cmp -s - $@ || \
+		echo '$(ALL_CFLAGS) $(PC_CFLAGS) $(TUI_CFLAGS)' > $@
+
+FORCE:
+
+$(B)/%.o: %.c $(wildcard include/vsx/*.h) $(wildcard src/*/*.h) $(B)/.flags
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(TUI_CFLAGS) -c -o $@ $<
 

@@ -8,14 +8,15 @@ failed=""
 run() {
 	name=$1
 	shift
-	if "$@" >"$B/test-logs/$name.log" 2>&1; then
+	log="$B/test-logs/$(echo "$name" | tr / _).log"
+	if "$@" >"$log" 2>&1; then
 		pass=$((pass + 1))
 		echo "ok   $name"
 	else
 		fail=$((fail + 1))
 		failed="$failed $name"
 		echo "FAIL $name"
-		sed 's/^/    /' "$B/test-logs/$name.log" | tail -40
+		sed 's/^/    /' "$log" | tail -40
 	fi
 }
 B=${B:-build}
@@ -23,8 +24,9 @@ mkdir -p "$B/test-logs"
 for t in "$@"; do
 	run "unit/$(basename "$t")" "$t"
 done
-for t in tests/cli/*.sh; do
+for t in tests/cli/*.sh tests/tui/*.sh; do
 	[ -e "$t" ] || continue
+	case $(basename "$t") in lib*) continue ;; esac
 	run "cli/$(basename "$t" .sh)" sh "$t" "$B/vsx"
 done
 if [ -f man/vsx.1 ]; then

@@ -38,6 +38,10 @@ int vsx_grid_text(vsx_grid *g, int col, int row, const char *utf8, int fg, unsig
 /* Prints rows as lines, trailing blanks trimmed; ANSI colours when
  * color is non-zero. */
 int vsx_grid_print(const vsx_grid *g, FILE *fp, int color);
+/* (Added.) The columns vsx_grid_text takes for utf8: one per code
+ * point, one per invalid sequence (written as '?', as are control
+ * characters). */
+int vsx_utf8_cols(const char *utf8);
 
 enum { VSX_CANVAS_ASCII, VSX_CANVAS_BRAILLE };
 

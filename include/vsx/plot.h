@@ -33,7 +33,10 @@ void vsx_plot_hline(vsx_plot *p, double y, int color, const char *label);
 void vsx_plot_mark(vsx_plot *p, double x, double y, const char *glyph, int color);
 /* Heat map of z (ny rows x nx columns, row 0 at ymin) spanning the
  * x/y ranges, shaded from zmin (light) to zmax (dark); zlog for a log
- * scale; NAN cells left blank. Drawn under lines and markers. */
+ * scale; NAN cells left blank. Drawn under lines and markers.
+ * (Added: zmin or zmax NAN takes the finite z's extreme; the z columns
+ * and rows are spaced evenly on screen, i.e. in log10 on a log axis;
+ * z is copied, a second call replaces the first.) */
 void vsx_plot_heat(vsx_plot *p, int nx, int ny, const double *z, double zmin, double zmax,
 		   int zlog);
 
@@ -42,5 +45,41 @@ void vsx_plot_heat(vsx_plot *p, int nx, int ny, const double *z, double zmin, do
 void vsx_plot_range(const vsx_plot *p, double *xmin, double *xmax, double *ymin, double *ymax);
 
 void vsx_plot_render(vsx_plot *p, vsx_grid *g, int col0, int row0);
+
+/* ---- added to the original interface ---- */
+
+/* The data area inside the frame, in cells relative to the plot's
+ * top-left corner, as vsx_plot_render lays it out for the current
+ * content (the legend and the y tick labels take room, so add data
+ * first). Returns 1, or 0 when the plot is too small for a frame (then
+ * the data fill the whole plot, which is also what the outputs say). */
+int vsx_plot_area(const vsx_plot *p, int *col, int *row, int *cols, int *rows);
+
+/* Axis ticks as the plot draws them, in increasing order. */
+typedef struct {
+	double v;
+	int major;      /* 1: a major tick (1-2-5 step, decade), 0: a minor one */
+	char label[16]; /* "" for an unlabelled tick */
+} vsx_tick;
+
+/* Ticks at the multiples of the smallest 1-2-5 step that puts at most
+ * maxn of them in [lo, hi], all major and labelled with the decimals
+ * the step needs ("0.0" "0.5" "1.0"; 1.5e6 style from 1e6 up or for
+ * steps below 1e-4). Returns the count written (<= cap). */
+int vsx_ticks_linear(double lo, double hi, int maxn, vsx_tick *t, int cap);
+/* Log ticks in [lo, hi] (lo > 0): the decades major and labelled
+ * ("0.1" "1" "10"; where a label would fall outside 0.001..10000 all
+ * but 0.1 1 10 take the 1e5 form), every 2nd, 3rd, 5th... decade
+ * labelled when more than maxn would be; 2..9 times each decade as
+ * minor ticks while the range spans at most 12 decades. A range
+ * holding fewer than two decades labels 2 and 5 as well, and one too
+ * narrow for that gets linear ticks. Returns the count (<= cap). */
+int vsx_ticks_log(double lo, double hi, int maxn, vsx_tick *t, int cap);
+/* Rounds [*lo, *hi] outward to ticks: linear to the multiples of the
+ * 1-2-5 step leaving at most maxn ticks (at least 3 when the range
+ * spans zero), log to decades. An empty range (lo == hi) is widened
+ * first: 0 to [-1, 1], v to v -+ |v|/10 (log: the enclosing decades,
+ * v / 10 to v * 10 for a power of ten). Non-finite input is left. */
+void vsx_ticks_round_out(double *lo, double *hi, int maxn, int log);
 
 #endif

@@ -73,6 +73,7 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 			continue;
 		}
 		if ((allowed & OPT_FORMAT) && (v = opt_value(argc, argv, &i, "--format"))) {
+			a->have_format = 1;
 			if (!strcmp(v, "csv"))
 				a->csv = 1;
 			else if (!strcmp(v, "tsv"))

@@ -98,7 +98,10 @@ int cmd_batch(int argc, char **argv)
 	}
 	if (a.npresets == 0)
 		return cli_error("batch: name at least one preset");
-	const char *dir = a.outdir ? a.outdir : ".";
+	char dir[VSX_PATH_MAX];
+	snprintf(dir, sizeof dir, "%s", a.outdir ? a.outdir : ".");
+	for (size_t n = strlen(dir); n > 1 && dir[n - 1] == '/'; n--)
+		dir[n - 1] = '\0';
 	int csv_forced = a.csv;
 	/* read every preset first: a bad one stops the batch before any output */
 	static vsx_params ps[256];
@@ -111,6 +114,16 @@ int cmd_batch(int argc, char **argv)
 			return cli_error("%s", e.msg);
 		if ((os[i].kinds & VSX_OUT_MAP) && !os[i].map_axis[0][0])
 			return cli_error("%s: outputs = map needs map_x in [output]", a.presets[i]);
+		if (os[i].kinds & VSX_OUT_MAP) {
+			vsx_axis axes[VSX_MAP_MAX_AXES];
+			int n = 0;
+			for (int k = 0; k < VSX_MAP_MAX_AXES && os[i].map_axis[k][0]; k++, n++)
+				if (vsx_axis_parse(os[i].map_axis[k], &axes[n], &e))
+					return cli_error("%s: [output] map_%c: %s", a.presets[i], "xyz"[k],
+							 e.msg);
+			if (vsx_map_check(&ps[i], axes, n, &e))
+				return cli_error("%s: [output] %s", a.presets[i], e.msg);
+		}
 	}
 	struct stat sb;
 	if (stat(dir, &sb)) {
@@ -130,7 +143,8 @@ int cmd_batch(int argc, char **argv)
 		for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
 			if (!(want & kinds[k].bit))
 				continue;
-			st = run_one(dir, name, kinds[k].kind, &ps[i], &os[i], csv_forced || os[i].csv);
+			st = run_one(dir, name, kinds[k].kind, &ps[i], &os[i],
+				     a.have_format ? csv_forced : os[i].csv);
 			if (st)
 				return st;
 		}

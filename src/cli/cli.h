@@ -42,7 +42,7 @@ typedef struct {
 	const char *preset;         /* NULL: built-in default */
 	const char *presets[256];   /* batch */
 	int npresets;
-	int csv;
+	int csv, have_format;
 	int have_from, have_to, have_points;
 	double from, to;
 	int points;

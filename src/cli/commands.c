@@ -30,8 +30,10 @@ static int start(int argc, char **argv, const char *name, unsigned allowed, cli_
 
 static int range_check(const cli_args *a, double from, double to)
 {
-	if (!(from < to) && !(from == to && a->points == 1))
-		return cli_error("%s: --from must be below --to (or equal with --points 1)", a->command);
+	if (a->points == 1 && from != to)
+		return cli_error("%s: --points 1 needs --from = --to", a->command);
+	if (a->points > 1 && !(from < to))
+		return cli_error("%s: --from must be below --to", a->command);
 	return CLI_OK;
 }
 

@@ -1,5 +1,6 @@
 #include <locale.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -35,6 +36,8 @@ int main(int argc, char **argv)
 				return commands[i].run(argc - 2, argv + 2);
 	if (argc > 2 || (argc == 2 && argv[1][0] == '-'))
 		return cli_error("unknown command or option '%s' (see vsx --help)", argv[1]);
+	if (argc == 2 && access(argv[1], F_OK) && !strchr(argv[1], '/') && !strchr(argv[1], '.'))
+		return cli_error("'%s' is neither a command nor a preset file (see vsx --help)", argv[1]);
 	if (vsx_tui_main)
 		return vsx_tui_main(argc == 2 ? argv[1] : NULL);
 	if (argc == 2)

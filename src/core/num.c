@@ -29,7 +29,8 @@ int vsx_parse_double(const char *s, double *out)
 			return -1;
 	errno = 0;
 	double v = strtod(s, &end);
-	if (end == s || errno == ERANGE || !isfinite(v))
+	/* ERANGE on underflow to a subnormal is fine; to zero or overflow not */
+	if (end == s || !isfinite(v) || (errno == ERANGE && (v == 0 || fabs(v) >= 1)))
 		return -1;
 	if (*skip_blank(end))
 		return -1;
@@ -74,7 +75,7 @@ static int exact_digits(double v, unsigned long long *mout, int *eout)
 	unsigned long long M = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
 	int E = be - 1075;
 	/* floor(log10(v)) or one less: log10(2) ~ 78913 / 2^18 */
-	int e = ((E + 52) * 78913) >> 18;
+	int e0 = ((E + 52) * 78913) >> 18;
 	static const unsigned long long p5[28] = {
 		1ULL, 5ULL, 25ULL, 125ULL, 625ULL, 3125ULL, 15625ULL, 78125ULL, 390625ULL,
 		1953125ULL, 9765625ULL, 48828125ULL, 244140625ULL, 1220703125ULL,
@@ -84,6 +85,7 @@ static int exact_digits(double v, unsigned long long *mout, int *eout)
 		298023223876953125ULL, 1490116119384765625ULL, 7450580596923828125ULL
 	};
 	for (int prec = 15; prec <= 17; prec++) {
+		int e = e0; /* a carry at one precision is not one at the next */
 		for (int tries = 0; tries < 3; tries++) {
 			int k = prec - 1 - e, s = E + k;
 			if (k < 0 || k > 27 || s > 0 || s < -100)

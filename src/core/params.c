@@ -52,7 +52,7 @@ const vsx_param_info vsx_param_table[] = {
 	{ "amp_deg", "trajectory", "deg", VSX_PT_DOUBLE, OFF(amp_deg), 10, 0, 180, 1, 45, OPEN | MAP,
 	  "amplitude of the sine trajectory" },
 	{ "periods", "trajectory", "", VSX_PT_INT, OFF(periods), 5, 1, 1000, 1, 20, 0,
-	  "periods t_m spans (the orbit is periodic: sets e_cycle's span only)" },
+	  "periods in t_m; the orbit is periodic, so no output depends on it" },
 	{ "trajectory", "trajectory", "", VSX_PT_TRAJ, OFF(trajectory), 0, 0, 0, 0, 0, 0,
 	  "output trajectory: sine, harmonics or file" },
 	{ "harmonics", "trajectory", "deg/deg", VSX_PT_HARMONICS, OFF(n_harm), 0, 0, 0, 0, 0, 0,
@@ -101,15 +101,14 @@ void vsx_params_default(vsx_params *p)
 	p->harm_phase[0] = 0;
 }
 
-static int range_err(const vsx_param_info *pi, const char *shown, vsx_err *e)
+static int range_err(const vsx_param_info *pi, const char *shown, int below, vsx_err *e)
 {
-	char lo[VSX_NUM_BUF], hi[VSX_NUM_BUF];
-	snprintf(lo, sizeof lo, "%g", pi->min);
-	snprintf(hi, sizeof hi, "%g", pi->max);
+	char lim[VSX_NUM_BUF];
+	snprintf(lim, sizeof lim, "%g", below ? pi->min : pi->max);
 	const char *u = pi->unit[0] ? " " : "";
-	return vsx_err_set(e, VSX_ERANGE, "%s must be %s %s%s%s and <= %s%s%s, got %s",
-			   pi->name, (pi->flags & VSX_PF_MIN_OPEN) ? ">" : ">=", lo, u,
-			   pi->unit, hi, u, pi->unit, shown);
+	const char *op = !below ? "<=" : (pi->flags & VSX_PF_MIN_OPEN) ? ">" : ">=";
+	return vsx_err_set(e, VSX_ERANGE, "%s must be %s %s%s%s, got %s", pi->name, op, lim, u,
+			   pi->unit, shown);
 }
 
 int vsx_param_set_double(vsx_params *p, const vsx_param_info *pi, double v,
@@ -124,7 +123,7 @@ int vsx_param_set_double(vsx_params *p, const vsx_param_info *pi, double v,
 				   pi->name, shown);
 	int below = (pi->flags & VSX_PF_MIN_OPEN) ? v <= pi->min : v < pi->min;
 	if (below || v > pi->max)
-		return range_err(pi, shown, e);
+		return range_err(pi, shown, below, e);
 	if (pi->type == VSX_PT_INT) {
 		if (v != floor(v))
 			return vsx_err_set(e, VSX_EINVAL, "%s must be a whole number, got %s",

@@ -1,4 +1,5 @@
 #include <errno.h>
+#include <limits.h>
 #include <fcntl.h>
 #include <ini.h>
 #include <stdio.h>
@@ -30,7 +31,7 @@ typedef struct {
 	const char *path;
 	char dir[VSX_PATH_MAX];
 	int lineno;
-	int failed;       /* message already in e */
+	int failed;       /* status; message already in e */
 	vsx_params *p;
 	vsx_output *out;
 	vsx_preset_info *info;
@@ -50,13 +51,13 @@ static char *read_line(char *str, int num, void *stream)
 		return NULL;
 	while ((c = getc(r->fp)) != EOF) {
 		if (c == '\0') {
-			r->failed = 1;
+			r->failed = VSX_EFORMAT;
 			vsx_err_set(r->e, VSX_EFORMAT, "%s:%d: binary data (NUL byte), not a preset",
 				    r->path, r->lineno + 1);
 			return NULL;
 		}
 		if (n >= num - 2) {
-			r->failed = 1;
+			r->failed = VSX_EFORMAT;
 			vsx_err_set(r->e, VSX_EFORMAT, "%s:%d: line longer than %d characters",
 				    r->path, r->lineno + 1, num - 3);
 			return NULL;
@@ -91,7 +92,7 @@ static char *read_line(char *str, int num, void *stream)
 
 static int fail(reader *r, int status, const char *msg)
 {
-	r->failed = 1;
+	r->failed = status ? status : VSX_EFORMAT;
 	vsx_err_set(r->e, status, "%s:%d: %s", r->path, r->lineno, msg);
 	return 0;
 }
@@ -218,11 +219,14 @@ static int handler(void *user, const char *section, const char *name, const char
 			 section);
 		return fail(r, VSX_EFORMAT, msg);
 	}
-	char path[VSX_PATH_MAX];
-	if (pi->type == VSX_PT_PATH && value[0] && value[0] != '/' && r->dir[0]) {
-		if ((size_t)snprintf(path, sizeof path, "%s/%s", r->dir, value) >= sizeof path)
+	char path[VSX_PATH_MAX], real[PATH_MAX];
+	if (pi->type == VSX_PT_PATH && value[0] && value[0] != '/') {
+		/* relative to the preset's folder; stored absolute, so that a
+		 * preset written back elsewhere still finds the file */
+		if ((size_t)snprintf(path, sizeof path, "%s/%s", r->dir[0] ? r->dir : ".", value) >=
+		    sizeof path)
 			return fail(r, VSX_ELIMIT, "trajectory_file: path too long");
-		value = path;
+		value = realpath(path, real) ? real : path;
 	}
 	vsx_err e;
 	int st = vsx_param_set(r->p, name, value, &e);
@@ -263,18 +267,29 @@ int vsx_preset_read(const char *path, vsx_params *p, vsx_output *out, vsx_preset
 	ini_stop_on_first_error = 1;
 	ini_allow_multiline = 0;
 	ini_max_line = VSX_PRESET_MAX_LINE;
+	ini_inline_comment_prefixes = ";#";
 	int rc = ini_parse_stream(read_line, &r, handler, &r);
 	if (!r.failed && ferror(fp))
 		vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno)), r.failed = VSX_EIO;
 	fclose(fp);
 	if (r.failed)
-		return e ? (strstr(e->msg, "unknown key") ? VSX_EUNKNOWN : VSX_EFORMAT) : VSX_EFORMAT;
+		return r.failed;
 	if (rc > 0)
 		return vsx_err_set(e, VSX_EFORMAT, "%s:%d: expected KEY = VALUE or [section]", path, rc);
 	if (rc < 0)
 		return vsx_err_set(e, VSX_EIO, "%s: cannot read", path);
 	if (r.nkeys == 0)
 		return vsx_err_set(e, VSX_EFORMAT, "%s: empty preset (no KEY = VALUE lines)", path);
+	if (out && (out->bode_points == 1 ? out->bode_from != out->bode_to
+					   : !(out->bode_from < out->bode_to)))
+		return vsx_err_set(e, VSX_EINVAL,
+				   "%s: [output] bode_from must be below bode_to (equal with bode_points = 1)",
+				   path);
+	if (out && (out->laws_points == 1 ? out->laws_from != out->laws_to
+					   : !(out->laws_from < out->laws_to)))
+		return vsx_err_set(e, VSX_EINVAL,
+				   "%s: [output] laws_from must be below laws_to (equal with laws_points = 1)",
+				   path);
 	(void)sections;
 	vsx_err ce;
 	if (vsx_params_check(p, &ce))

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "vsx/fft.h"
 #include "vsx/num.h"
@@ -116,6 +117,11 @@ static int read_samples(FILE *fp, const char *path, double **out, int *count, vs
 
 int vsx_traj_read_csv(vsx_traj *tr, const char *path, vsx_err *e)
 {
+	struct stat sb;
+	if (stat(path, &sb))
+		return vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno));
+	if (!S_ISREG(sb.st_mode))
+		return vsx_err_set(e, VSX_EIO, "%s: not a regular file (a CSV of one period of q_o)", path);
 	FILE *fp = fopen(path, "r");
 	if (!fp)
 		return vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno));

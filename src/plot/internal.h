@@ -1,0 +1,122 @@
+/* Shared between the files of src/plot; not part of the public API. */
+#ifndef VSX_PLOT_INTERNAL_H
+#define VSX_PLOT_INTERNAL_H
+
+#include <stddef.h>
+
+#include "vsx/canvas.h"
+#include "vsx/plot.h"
+
+/* Next code point of s (s non-empty): its value, or -1 for an invalid
+ * sequence or a control character; *len gets the bytes it takes (>= 1,
+ * never past the NUL). */
+int vsx_utf8_next(const char *s, size_t *len);
+
+/* One character (len bytes of UTF-8, < 8) at (col, row); clipped. */
+void vsx_grid_put(vsx_grid *g, int col, int row, const char *ch, size_t len, int fg,
+		  unsigned attr);
+
+/* Clips a segment to [0, w] x [0, h]; 0 when nothing is left. */
+int vsx_clip_segment(double *x0, double *y0, double *x1, double *y1, double w, double h);
+
+/* The dot bits of a canvas cell (0 outside); *color its colour. */
+int vsx_canvas_cell(const vsx_canvas *c, int col, int row, int *color);
+
+/* Linear ticks at multiples of step in [lo, hi], labelled with the
+ * decimals the step needs. */
+int vsx_ticks_step(double lo, double hi, double step, vsx_tick *t, int cap);
+/* The 1-2-5 step for at most maxn ticks in [lo, hi] (outward: after
+ * rounding the range outward to it). */
+double vsx_ticks_nice_step(double lo, double hi, int maxn, int outward);
+/* vsx_ticks_round_out, returning the linear step (0 for log) */
+double vsx_ticks_round_out_step(double *lo, double *hi, int maxn, int log);
+
+/* ---- the plot's content (plot.c) and its layout (layout.c) ---- */
+
+enum { PL_SERIES, PL_VLINE, PL_HLINE };
+
+typedef struct {
+	int kind;
+	int n;         /* series points */
+	double *x, *y; /* series */
+	double v;      /* the x of a vline, the y of an hline */
+	int color;
+	char *label;   /* NULL: not in the legend */
+} pl_item;
+
+typedef struct {
+	double x, y;
+	char glyph[8];
+	int color;
+} pl_mark;
+
+struct vsx_plot {
+	int cols, rows;
+	char *title, *xlabel, *ylabel;
+	double xmin, xmax, ymin, ymax; /* as specified, NAN: from the data */
+	int xlog, ylog, mode, color;
+	pl_item *items; /* in the order added */
+	int nitems, capitems;
+	pl_mark *marks;
+	int nmarks, capmarks;
+	double *heat; /* hny rows x hnx, row 0 at ymin */
+	int hnx, hny, hzlog;
+	double hzmin, hzmax;
+};
+
+/* x and y as fractions of the axis (0 at min, 1 at max): +-inf (and 0
+ * on a log axis) give +-INFINITY, NAN (negative on a log axis) NAN */
+double pl_frac(double v, double lo, double hi, int log);
+
+/* the data ranges; the y range rounded outward for at most maxn ticks */
+void pl_resolve_x(const vsx_plot *p, double *x0, double *x1);
+void pl_resolve_y(const vsx_plot *p, double x0, double x1, int maxn, double *y0, double *y1,
+		  double *step);
+
+#define PL_MAXTICKS 256
+
+typedef struct {
+	int frame; /* 0: too small, the data fill the whole plot */
+	int in_col, in_row, in_cols, in_rows; /* the data area */
+	int title_row, ylabel_row, xtick_row, xlabel_row; /* -1: none */
+	int legend_row, legend_rows;
+	int ylab_w; /* width of the y tick labels, 0: none */
+	double x0, x1, y0, y1;
+	int nxt, nyt;
+	vsx_tick xt[PL_MAXTICKS], yt[PL_MAXTICKS];
+} pl_layout;
+
+void pl_layout_compute(const vsx_plot *p, pl_layout *L);
+int pl_dots_per_col(const vsx_plot *p);
+int pl_dots_per_row(const vsx_plot *p);
+/* the data-area column / row of an x / y, clamped to the area */
+int pl_x_cell(const vsx_plot *p, const pl_layout *L, double v);
+int pl_y_cell(const vsx_plot *p, const pl_layout *L, double v);
+/* the legend's glyph of item i ("" for none); markers on series? */
+const char *pl_item_glyph(const vsx_plot *p, int i);
+int pl_series_markers(const vsx_plot *p);
+/* legend sample of item i for the mode, and its width */
+const char *pl_item_sample(const vsx_plot *p, int i, char *buf, size_t n);
+/* legend rows needed at width cols starting at column start */
+int pl_legend_rows(const vsx_plot *p, int start, int cols);
+
+/* ---- drawing (render.c, decor.c) ---- */
+
+/* a plot's rectangle in a grid: nothing is drawn outside it */
+typedef struct {
+	vsx_grid *g;
+	long long col0, row0;
+	int cols, rows; /* the plot's rectangle: nothing is drawn outside */
+	int color;
+} pl_ctx;
+
+/* one character at plot-relative (col, row), fg only with colour */
+void pl_put(const pl_ctx *c, int col, int row, const char *ch, int fg, unsigned attr);
+/* UTF-8 text from col, cut at column maxcol; returns the end column */
+int pl_text(const pl_ctx *c, int col, int row, const char *s, int maxcol, int fg,
+	    unsigned attr);
+void pl_draw_frame(const pl_ctx *c, const vsx_plot *p, const pl_layout *L);
+void pl_draw_texts(const pl_ctx *c, const vsx_plot *p, const pl_layout *L);
+void pl_draw_legend(const pl_ctx *c, const vsx_plot *p, const pl_layout *L);
+
+#endif

@@ -1,0 +1,133 @@
+/* The explorer's entry, terminal set-up and the one dispatcher. */
+#include <curses.h>
+#include <langinfo.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "tui.h"
+#include "vsx/preset.h"
+
+int vsx_tui_main(const char *preset);
+
+static volatile sig_atomic_t stop_flag;
+
+static void on_signal(int sig)
+{
+	stop_flag = sig;
+}
+
+static int term_is(const char *t, const char *const *names)
+{
+	for (; *names; names++)
+		if (!strncmp(t, *names, strlen(*names)))
+			return 1;
+	return 0;
+}
+
+/* KEY_RESIZE is handled here, everything else by the screen */
+static int dispatch(app *a, int ch)
+{
+	if (ch == KEY_RESIZE) {
+		getmaxyx(stdscr, a->rows, a->cols);
+		return TUI_REDRAW;
+	}
+	if (a->prompt != PROMPT_NONE)
+		return prompt_key(a, ch);
+	return a->scr->key(a, ch);
+}
+
+static int animating(const app *a)
+{
+	return a->scr == &screen_main && !a->paused && a->pane == 1;
+}
+
+int vsx_tui_main(const char *preset)
+{
+	vsx_params p;
+	vsx_err e;
+	vsx_params_default(&p);
+	if (preset && vsx_preset_read(preset, &p, NULL, NULL, &e)) {
+		fprintf(stderr, "vsx: %s\n", e.msg);
+		return 2;
+	}
+	const char *term = getenv("TERM");
+	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
+		fprintf(stderr, "vsx: the explorer needs a terminal; for scripts use vsx report, "
+				"vsx bode, vsx map (see vsx --help)\n");
+		return 2;
+	}
+	if (!term || !term[0] || !strcmp(term, "dumb")) {
+		fprintf(stderr, "vsx: this terminal (TERM=%s) cannot run the explorer; use vsx "
+				"report or vsx bode instead, or set TERM (e.g. xterm)\n",
+			term ? term : "");
+		return 2;
+	}
+	static app a; /* large: undo ring */
+	app_init(&a, &p);
+	a.preset_path = preset;
+	static const char *const ascii_terms[] = { "vt", "linux", "ansi", "cons", NULL };
+	a.braille = !strcmp(nl_langinfo(CODESET), "UTF-8") && !term_is(term, ascii_terms);
+	if (preset)
+		app_status(&a, "loaded %s; ? lists the keys", preset);
+	else
+		app_status(&a, "paper default: SEA, 50 Nm/rad, 2.5 Hz; ? lists the keys");
+
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_signal;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
+
+	if (!newterm(NULL, stdout, stdin)) {
+		fprintf(stderr, "vsx: cannot initialise the terminal (TERM=%s)\n", term);
+		return 2;
+	}
+	cbreak();
+	noecho();
+	nonl();
+	keypad(stdscr, TRUE);
+	curs_set(0);
+	set_escdelay(25);
+	blit_init_colors(&a);
+	mousemask(BUTTON1_PRESSED | BUTTON1_RELEASED | BUTTON1_CLICKED | REPORT_MOUSE_POSITION, NULL);
+	mouseinterval(0);
+	getmaxyx(stdscr, a.rows, a.cols);
+
+	int redraw = 1;
+	while (!stop_flag) {
+		if (redraw) {
+			erase();
+			a.scr->draw(&a);
+			refresh();
+			redraw = 0;
+		}
+		int busy = animating(&a) || a.job.running;
+		timeout(busy ? 60 : 250);
+		int ch = getch();
+		if (ch == ERR) {
+			if (animating(&a))
+				a.anim_phase += 0.35;
+			redraw = busy;
+			continue;
+		}
+		int mask = dispatch(&a, ch);
+		/* keys that came faster than the work coalesce into one recompute */
+		timeout(0);
+		while (!(mask & TUI_QUIT) && (ch = getch()) != ERR)
+			mask |= dispatch(&a, ch);
+		if (mask & TUI_QUIT)
+			break;
+		if (mask & TUI_RECOMPUTE)
+			app_recompute(&a);
+		redraw = 1;
+	}
+	mapjob_stop(&a.job);
+	endwin();
+	free(a.presets);
+	return 0;
+}

@@ -1,0 +1,79 @@
+/* vsx_grid and text to the ncurses screen */
+#include <curses.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tui.h"
+
+void blit_init_colors(app *a)
+{
+	const char *nc = getenv("NO_COLOR");
+	a->color = has_colors() && !(nc && nc[0]);
+	if (!a->color)
+		return;
+	start_color();
+	use_default_colors();
+	static const short map[VSX_NCOLORS] = { -1, COLOR_RED, COLOR_GREEN, COLOR_YELLOW,
+						COLOR_BLUE, COLOR_MAGENTA, COLOR_CYAN, COLOR_WHITE };
+	for (int c = 1; c < VSX_NCOLORS && c < COLOR_PAIRS; c++)
+		init_pair((short)c, map[c], -1);
+}
+
+static attr_t attrs(const app *a, int fg, unsigned attr)
+{
+	attr_t at = A_NORMAL;
+	if (a->color && fg > 0 && fg < VSX_NCOLORS)
+		at |= COLOR_PAIR(fg);
+	if (attr & VSX_ATTR_BOLD)
+		at |= A_BOLD;
+	if (attr & VSX_ATTR_REVERSE)
+		at |= A_REVERSE;
+	if (attr & VSX_ATTR_DIM)
+		at |= A_DIM;
+	return at;
+}
+
+void blit_grid(const app *a, const vsx_grid *g, int row0, int col0)
+{
+	for (int r = 0; r < g->rows; r++) {
+		int y = row0 + r;
+		if (y < 0 || y >= a->rows)
+			continue;
+		for (int c = 0; c < g->cols; c++) {
+			int x = col0 + c;
+			if (x < 0 || x >= a->cols)
+				continue;
+			const vsx_cell *cell = &g->cells[r * g->cols + c];
+			if (!cell->text[0])
+				continue;
+			attr_t at = attrs(a, cell->fg, cell->attr);
+			attron(at);
+			mvaddstr(y, x, cell->text);
+			attroff(at);
+		}
+	}
+}
+
+/* UTF-8 aware: counts code points, not bytes */
+void blit_text(const app *a, int row, int col, int width, const char *s, int fg, unsigned attr)
+{
+	if (row < 0 || row >= a->rows || col >= a->cols || width <= 0)
+		return;
+	if (col + width > a->cols)
+		width = a->cols - col;
+	attr_t at = attrs(a, fg, attr);
+	attron(at);
+	move(row, col);
+	int used = 0;
+	const unsigned char *p = (const unsigned char *)s;
+	while (*p && used < width) {
+		int len = *p < 0x80 ? 1 : (*p >> 5) == 6 ? 2 : (*p >> 4) == 14 ? 3 : 4;
+		char ch[5] = { 0 };
+		for (int k = 0; k < len && p[k]; k++)
+			ch[k] = (char)p[k];
+		addstr(ch);
+		p += strlen(ch);
+		used++;
+	}
+	attroff(at);
+}

@@ -1,0 +1,118 @@
+/* The power map of the Map pane, computed on a worker thread so the
+ * keyboard never waits; a newer request cancels an older one. */
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "tui.h"
+
+void mapjob_init(mapjob *j)
+{
+	memset(j, 0, sizeof *j);
+	pthread_mutex_init(&j->lock, NULL);
+}
+
+static int progress(void *ctx, size_t done, size_t total)
+{
+	mapjob *j = ctx;
+	pthread_mutex_lock(&j->lock);
+	j->done = done;
+	j->total = total;
+	pthread_mutex_unlock(&j->lock);
+	return j->cancel != 0;
+}
+
+static void *run(void *arg)
+{
+	mapjob *j = arg;
+	vsx_map m;
+	vsx_err e;
+	long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+	int threads = cpus > 2 ? (int)cpus - 1 : 1; /* leave a core to the keyboard */
+	int st = vsx_map_run(&m, &j->p, j->axes, 2, threads, progress, j, &e);
+	pthread_mutex_lock(&j->lock);
+	if (st == VSX_OK && !j->cancel) {
+		j->map = m;
+		j->ready = 1;
+		j->failed = 0;
+	} else {
+		if (st == VSX_OK)
+			vsx_map_free(&m);
+		else if (!j->cancel) {
+			j->failed = 1;
+			snprintf(j->err, sizeof j->err, "%.200s", e.msg);
+		}
+	}
+	j->running = 0;
+	pthread_mutex_unlock(&j->lock);
+	return NULL;
+}
+
+static int started;
+
+static void join_finished(mapjob *j)
+{
+	if (started && !j->running) {
+		pthread_join(j->thread, NULL);
+		started = 0;
+	}
+}
+
+void mapjob_stop(mapjob *j)
+{
+	if (started) {
+		j->cancel = 1;
+		pthread_join(j->thread, NULL);
+		started = 0;
+	}
+	vsx_map_free(&j->map);
+	j->ready = 0;
+}
+
+static int same(const mapjob *j, const vsx_params *p, const vsx_axis axes[2])
+{
+	return !memcmp(&j->p, p, sizeof *p) && !memcmp(j->axes, axes, sizeof j->axes);
+}
+
+int mapjob_want(app *a, const vsx_params *p, const vsx_axis axes[2])
+{
+	mapjob *j = &a->job;
+	pthread_mutex_lock(&j->lock);
+	int running = j->running;
+	pthread_mutex_unlock(&j->lock);
+	if (!running)
+		join_finished(j);
+	if (same(j, p, axes)) {
+		if (j->ready || j->failed || running)
+			return j->ready;
+	}
+	if (running) {
+		j->cancel = 1;
+		pthread_join(j->thread, NULL);
+		started = 0;
+	}
+	vsx_map_free(&j->map);
+	j->ready = j->failed = 0;
+	j->p = *p;
+	memcpy(j->axes, axes, sizeof j->axes);
+	j->cancel = 0;
+	j->done = 0;
+	j->total = 1;
+	j->running = 1;
+	if (pthread_create(&j->thread, NULL, run, j)) {
+		j->running = 0;
+		j->failed = 1;
+		strcpy(j->err, "cannot start a worker thread");
+		return 0;
+	}
+	started = 1;
+	return 0;
+}
+
+double mapjob_progress(mapjob *j)
+{
+	pthread_mutex_lock(&j->lock);
+	double f = j->total ? (double)j->done / (double)j->total : 0;
+	pthread_mutex_unlock(&j->lock);
+	return f;
+}

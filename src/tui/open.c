@@ -1,0 +1,142 @@
+/* The preset list: the user's presets and the shipped ones. */
+#include <curses.h>
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tui.h"
+#include "vsx/preset.h"
+
+#ifndef VSX_DATADIR
+#define VSX_DATADIR "/usr/local/share/vsx"
+#endif
+
+static int cmp(const void *x, const void *y)
+{
+	const preset_entry *a = x, *b = y;
+	return strcmp(a->name, b->name);
+}
+
+static void scan_dir(app *a, const char *dir, const char *tag, int *cap)
+{
+	DIR *d = opendir(dir);
+	struct dirent *de;
+	if (!d)
+		return;
+	while ((de = readdir(d))) {
+		size_t n = strlen(de->d_name);
+		if (n < 8 || strcmp(de->d_name + n - 7, ".preset"))
+			continue;
+		if (a->npresets == *cap) {
+			int nc = *cap ? 2 * *cap : 32;
+			preset_entry *np = realloc(a->presets, sizeof *np * (size_t)nc);
+			if (!np)
+				break;
+			a->presets = np;
+			*cap = nc;
+		}
+		preset_entry *e = &a->presets[a->npresets];
+		if ((size_t)snprintf(e->path, sizeof e->path, "%.700s/%.255s", dir, de->d_name) >=
+		    sizeof e->path)
+			continue;
+		snprintf(e->name, sizeof e->name, "%.20s%.*s", tag, (int)(n - 7 > 100 ? 100 : n - 7),
+			 de->d_name);
+		vsx_params p;
+		vsx_preset_info info;
+		vsx_err err;
+		vsx_params_default(&p);
+		if (vsx_preset_read(e->path, &p, NULL, &info, &err))
+			snprintf(e->desc, sizeof e->desc, "(unreadable: %.140s)", err.msg);
+		else
+			snprintf(e->desc, sizeof e->desc, "%.150s", info.description);
+		a->npresets++;
+	}
+	closedir(d);
+}
+
+int open_scan(app *a)
+{
+	int cap = 0;
+	char dir[1024];
+	free(a->presets);
+	a->presets = NULL;
+	a->npresets = a->open_sel = a->open_top = 0;
+	if (!app_preset_dir(dir, sizeof dir))
+		scan_dir(a, dir, "", &cap);
+	int user = a->npresets;
+	scan_dir(a, "presets", "presets/", &cap);
+	if (a->npresets == user)
+		scan_dir(a, VSX_DATADIR "/presets", "", &cap);
+	qsort(a->presets, (size_t)a->npresets, sizeof a->presets[0], cmp);
+	return a->npresets;
+}
+
+static void open_draw(app *a)
+{
+	blit_text(a, 0, 1, a->cols - 1, "Open a preset (Enter opens, Esc returns)", VSX_COL_CYAN,
+		  VSX_ATTR_BOLD);
+	int rows = a->rows - 3;
+	if (rows < 1)
+		return;
+	if (a->open_sel < a->open_top)
+		a->open_top = a->open_sel;
+	if (a->open_sel >= a->open_top + rows)
+		a->open_top = a->open_sel - rows + 1;
+	for (int i = 0; i < rows && a->open_top + i < a->npresets; i++) {
+		const preset_entry *e = &a->presets[a->open_top + i];
+		char line[400];
+		int sel = a->open_top + i == a->open_sel;
+		snprintf(line, sizeof line, "%s%-24s %s", sel ? "> " : "  ", e->name, e->desc);
+		blit_text(a, 2 + i, 1, a->cols - 1, line, sel ? VSX_COL_YELLOW : 0,
+			  sel ? VSX_ATTR_REVERSE : 0);
+	}
+}
+
+static int open_key(app *a, int ch)
+{
+	switch (ch) {
+	case KEY_UP:
+	case 'k':
+		if (a->open_sel > 0)
+			a->open_sel--;
+		return TUI_REDRAW;
+	case KEY_DOWN:
+	case 'j':
+		if (a->open_sel < a->npresets - 1)
+			a->open_sel++;
+		return TUI_REDRAW;
+	case KEY_PPAGE:
+		a->open_sel = a->open_sel > 10 ? a->open_sel - 10 : 0;
+		return TUI_REDRAW;
+	case KEY_NPAGE:
+		a->open_sel = a->open_sel + 10 < a->npresets ? a->open_sel + 10 : a->npresets - 1;
+		return TUI_REDRAW;
+	case '\n':
+	case '\r':
+	case KEY_ENTER: {
+		vsx_params p;
+		vsx_err e;
+		const preset_entry *pe = &a->presets[a->open_sel];
+		vsx_params_default(&p);
+		a->scr = &screen_main;
+		if (vsx_preset_read(pe->path, &p, NULL, NULL, &e)) {
+			app_status(a, "%s", e.msg);
+			return TUI_REDRAW;
+		}
+		app_push_undo(a);
+		a->p = p;
+		app_sliders(a);
+		app_status(a, "opened %s: %s", pe->name, pe->desc);
+		return TUI_RECOMPUTE;
+	}
+	case 'q':
+	case 27:
+		a->scr = &screen_main;
+		return TUI_REDRAW;
+	default:
+		return TUI_NONE;
+	}
+}
+
+const screen screen_open = { "open", open_draw, open_key };

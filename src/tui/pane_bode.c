@@ -1,0 +1,95 @@
+/* Pane 1: Bode magnitude and phase of q_o/tau_i and q_i/tau_i. The
+ * grid includes the pole and zero frequencies, so undamped peaks and
+ * notches reach the frame. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "tui.h"
+#include "vsx/plot.h"
+
+#define FMIN 0.1
+#define FMAX 10.0
+#define NMAX 1200
+
+static int cmpd(const void *x, const void *y)
+{
+	double a = *(const double *)x, b = *(const double *)y;
+	return a < b ? -1 : a > b;
+}
+
+void pane_bode(app *a, vsx_grid *g)
+{
+	static double f[NMAX], mo[NMAX], po[NMAX], mi[NMAX], pi[NMAX];
+	int n = g->cols * (a->braille ? 2 : 1) - 12;
+	if (n < 8)
+		n = 8;
+	if (n > NMAX - 4)
+		n = NMAX - 4;
+	for (int i = 0; i < n; i++)
+		f[i] = vsx_logspace(FMIN, FMAX, i, n);
+	const vsx_modes *md = &a->rep.modes;
+	double extra[3] = { md->f_n1, md->f_n2, md->f_a };
+	for (int k = 0; k < 3; k++)
+		if (isfinite(extra[k]) && extra[k] > FMIN && extra[k] < FMAX)
+			f[n++] = extra[k];
+	qsort(f, (size_t)n, sizeof f[0], cmpd);
+	vsx_bode b;
+	vsx_bode_init(&b, &a->rep.model);
+	for (int i = 0; i < n; i++) {
+		double row[4];
+		vsx_bode_at(&b, f[i], row);
+		mo[i] = row[0];
+		po[i] = row[1];
+		mi[i] = row[2];
+		pi[i] = row[3];
+	}
+	int possrc = a->rep.model.kind == VSX_MODEL_POS_SOURCE;
+	const char *lo = possrc ? "q_o/q_i" : "q_o/tau_i";
+	int hmag = g->rows >= 16 ? g->rows * 3 / 5 : g->rows;
+	vsx_plot_spec s = { "magnitude", "f [Hz]", possrc ? "dB re rad/rad" : "dB re rad/Nm",
+			    FMIN, FMAX, NAN, NAN, 1, 0,
+			    a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII, a->color };
+	/* the finite range, so that +-inf at the poles goes to the frame */
+	double ymin = INFINITY, ymax = -INFINITY;
+	for (int i = 0; i < n; i++) {
+		if (isfinite(mo[i]))
+			ymin = fmin(ymin, mo[i]), ymax = fmax(ymax, mo[i]);
+		if (isfinite(mi[i]))
+			ymin = fmin(ymin, mi[i]), ymax = fmax(ymax, mi[i]);
+	}
+	if (isfinite(ymin)) {
+		s.ymin = 20 * floor(ymin / 20);
+		s.ymax = 20 * ceil(fmin(ymax, ymin + 200) / 20);
+		if (s.ymax <= s.ymin)
+			s.ymax = s.ymin + 20;
+	}
+	vsx_plot *pm = vsx_plot_alloc(g->cols, hmag, &s);
+	if (!pm)
+		return;
+	vsx_plot_series(pm, n, f, mo, VSX_COL_CYAN, lo);
+	if (b.has_qi)
+		vsx_plot_series(pm, n, f, mi, VSX_COL_YELLOW, "q_i/tau_i");
+	vsx_plot_vline(pm, a->p.freq_hz, VSX_COL_GREEN, "f");
+	if (isfinite(md->f_n1) && md->f_n1 > 0)
+		vsx_plot_vline(pm, md->f_n1, VSX_COL_RED, "f_n");
+	if (isfinite(md->f_n2))
+		vsx_plot_vline(pm, md->f_n2, VSX_COL_RED, NULL);
+	if (isfinite(md->f_a))
+		vsx_plot_vline(pm, md->f_a, VSX_COL_MAGENTA, "f_a");
+	vsx_plot_render(pm, g, 0, 0);
+	vsx_plot_free(pm);
+	if (hmag == g->rows)
+		return;
+	s.title = "phase";
+	s.ylabel = "deg";
+	s.ymin = s.ymax = NAN;
+	vsx_plot *pp = vsx_plot_alloc(g->cols, g->rows - hmag, &s);
+	if (!pp)
+		return;
+	vsx_plot_series(pp, n, f, po, VSX_COL_CYAN, lo);
+	if (b.has_qi)
+		vsx_plot_series(pp, n, f, pi, VSX_COL_YELLOW, "q_i/tau_i");
+	vsx_plot_vline(pp, a->p.freq_hz, VSX_COL_GREEN, NULL);
+	vsx_plot_render(pp, g, 0, hmag);
+	vsx_plot_free(pp);
+}

@@ -1,0 +1,140 @@
+/* Pane 4: the power map (Figs. 6-8) as a heat map, computed off the
+ * input path, with the current point, the direct-drive contour and the
+ * adjustment laws drawn over it. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "tui.h"
+#include "vsx/laws.h"
+#include "vsx/plot.h"
+
+/* x and y keys of the map for the topology */
+static void keys(const vsx_params *p, const char **x, const char **y)
+{
+	switch (p->topology) {
+	case VSX_SEA: *x = "freq_hz"; *y = "k_s"; break;
+	case VSX_PEA: *x = "freq_hz"; *y = "k_p"; break;
+	case VSX_SOPEA: *x = "k_s"; *y = "k_po"; break;
+	default: *x = "k_s"; *y = "k_pi"; break; /* sipea; siopea: slice at k_po */
+	}
+}
+
+static void set(vsx_params *p, const char *key, double v)
+{
+	const vsx_param_info *pi = vsx_param_find(key);
+	*(double *)((char *)p + pi->offset) = v;
+}
+
+/* a law curve: for each value of the key that is varied along the
+ * other axis, the stiffness of `key` that meets a characteristic
+ * frequency */
+static void laws_overlay(app *a, vsx_plot *pl, const vsx_axis ax[2], int law_on_y)
+{
+	enum { N = 160 };
+	double xs[2][N], ys[2][N];
+	const vsx_axis *free_ax = &ax[law_on_y ? 0 : 1];
+	const char *key = ax[law_on_y ? 1 : 0].key->name;
+	for (int i = 0; i < N; i++) {
+		double t = free_ax->from + (free_ax->to - free_ax->from) * i / (N - 1);
+		vsx_params q = a->p;
+		set(&q, free_ax->key->name, t);
+		vsx_model m;
+		vsx_model_from_params(&q, &m);
+		double c[2] = { NAN, NAN };
+		vsx_laws_candidates(&m, key, q.freq_hz, c, 2);
+		for (int k = 0; k < 2; k++) {
+			xs[k][i] = law_on_y ? t : c[k];
+			ys[k][i] = law_on_y ? c[k] : t;
+		}
+	}
+	int n2 = a->p.topology == VSX_PEA ? 1 : 2;
+	const char *names[2] = { n2 == 1 ? "law" : "antiresonance law", "natural law" };
+	int colors[2] = { VSX_COL_MAGENTA, VSX_COL_RED };
+	for (int k = 0; k < n2; k++)
+		vsx_plot_series(pl, N, xs[k], ys[k], colors[k], names[k]);
+}
+
+void pane_map(app *a, vsx_grid *g)
+{
+	const char *xk, *yk;
+	keys(&a->p, &xk, &yk);
+	vsx_axis ax[2];
+	int nx = g->cols - 10, ny = g->rows - 6;
+	if (nx < 4 || ny < 3) {
+		vsx_grid_text(g, 0, 0, "map: pane too small", 0, 0);
+		return;
+	}
+	if (nx > 120)
+		nx = 120;
+	if (ny > 60)
+		ny = 60;
+	const vsx_param_info *xi = vsx_param_find(xk), *yi = vsx_param_find(yk);
+	ax[0] = (vsx_axis){ xi, xi->lo, xi->hi, nx };
+	ax[1] = (vsx_axis){ yi, yi->lo, yi->hi, ny };
+	/* the map itself does not depend on the point shown on it */
+	vsx_params base = a->p;
+	set(&base, xk, xi->lo);
+	set(&base, yk, yi->lo);
+	int ready = mapjob_want(a, &base, ax);
+	char title[128];
+	if (a->p.topology == VSX_SIOPEA)
+		snprintf(title, sizeof title, "P_avg [W], slice at k_po = %.4g, %.4g Hz", a->p.k_po,
+			 a->p.freq_hz);
+	else if (!strcmp(xk, "freq_hz"))
+		snprintf(title, sizeof title, "P_avg [W] over frequency and %s", yk);
+	else
+		snprintf(title, sizeof title, "P_avg [W] at %.4g Hz", a->p.freq_hz);
+	if (!ready) {
+		char s[400];
+		if (a->job.failed)
+			snprintf(s, sizeof s, "map failed: %.250s", a->job.err);
+		else
+			snprintf(s, sizeof s, "computing %s: %3.0f%%  (keys still work)", title,
+				 100 * mapjob_progress(&a->job));
+		vsx_grid_text(g, 2, g->rows / 2, s, VSX_COL_YELLOW, 0);
+		return;
+	}
+	const vsx_map *m = &a->job.map;
+	/* heat rows: y index 0 at ymin; map index is x-major */
+	static double z[120 * 60], below[120 * 60];
+	double zmin = INFINITY, zmax = -INFINITY;
+	for (int j = 0; j < ny; j++)
+		for (int i = 0; i < nx; i++) {
+			size_t gidx = (size_t)i * (size_t)ny + (size_t)j;
+			double v = m->p_avg[gidx];
+			z[j * nx + i] = v;
+			below[j * nx + i] = v < m->p_dd[gidx];
+			if (v > 0 && isfinite(v))
+				zmin = fmin(zmin, v), zmax = fmax(zmax, v);
+		}
+	char xl[64], yl[64];
+	snprintf(xl, sizeof xl, "%s [%s]", xk, xi->unit);
+	snprintf(yl, sizeof yl, "%s [%s]", yk, yi->unit);
+	vsx_plot_spec s = { title, xl, yl, xi->lo, xi->hi, yi->lo, yi->hi, 0, 0,
+			    a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII, a->color };
+	vsx_plot *pl = vsx_plot_alloc(g->cols, g->rows - 1, &s);
+	if (!pl)
+		return;
+	vsx_plot_heat(pl, nx, ny, z, zmin, zmax, 1);
+	/* direct-drive contour: cells where P_avg crosses P_dd */
+	double dx = (xi->hi - xi->lo) / (nx - 1), dy = (yi->hi - yi->lo) / (ny - 1);
+	for (int j = 0; j < ny; j++)
+		for (int i = 0; i < nx; i++) {
+			int b = (int)below[j * nx + i];
+			int edge = (i + 1 < nx && (int)below[j * nx + i + 1] != b) ||
+				   (j + 1 < ny && (int)below[(j + 1) * nx + i] != b);
+			if (edge)
+				vsx_plot_mark(pl, xi->lo + (i + 0.5) * dx, yi->lo + (j + 0.5) * dy,
+					      a->braille ? "\xc2\xb7" : "~", VSX_COL_WHITE);
+		}
+	laws_overlay(a, pl, ax, 1);
+	double cx = vsx_param_get_double(&a->p, xi), cy = vsx_param_get_double(&a->p, yi);
+	vsx_plot_mark(pl, cx, cy, a->braille ? "+" : "O", VSX_COL_GREEN);
+	vsx_plot_render(pl, g, 0, 0);
+	vsx_plot_free(pl);
+	char key[200];
+	snprintf(key, sizeof key, " shade: P_avg %.3g..%.3g W (log), light = low   %s P_avg = P_dd   %s now",
+		 zmin, zmax, a->braille ? "\xc2\xb7" : "~", a->braille ? "+" : "O");
+	vsx_grid_text(g, 0, g->rows - 1, key, 0, VSX_ATTR_DIM);
+}

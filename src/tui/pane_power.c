@@ -1,0 +1,109 @@
+/* Pane 3: average power over frequency (with the direct drive) and
+ * over the selected stiffness at the current frequency (Fig. 6 as
+ * curves). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tui.h"
+#include "vsx/plot.h"
+#include "vsx/power.h"
+
+#define NPTS 240
+
+typedef struct {
+	vsx_params p;
+	int n, which;
+	double f[NPTS], pf[NPTS], pdd[NPTS];
+	double k[NPTS], pk[NPTS], pdd_now;
+} cache;
+
+/* the stiffness shown: the selected slider if it is one, else the first */
+static int stiffness_slider(const app *a)
+{
+	if (a->sel >= 0 && a->sel < a->nsliders && a->sliders[a->sel].pi->name[0] == 'k')
+		return a->sel;
+	return 0;
+}
+
+static void compute(cache *c, const vsx_params *p, const vsx_param_info *ki, double klo,
+		    double khi, int n)
+{
+	vsx_traj *tr = malloc(sizeof *tr);
+	if (!tr || vsx_traj_init(tr, p, NULL)) {
+		free(tr);
+		return;
+	}
+	vsx_power *w = vsx_power_alloc(vsx_power_size(tr));
+	double *scratch = w ? malloc(sizeof(double) * (size_t)vsx_power_scratch_len(w)) : NULL;
+	if (!scratch) {
+		vsx_power_free(w);
+		free(tr);
+		return;
+	}
+	double G = p->gravity ? p->m_o * p->g * p->l : 0;
+	vsx_power_model m;
+	vsx_power_model_from_params(p, &m);
+	const vsx_param_info *fi = vsx_param_find("freq_hz");
+	for (int i = 0; i < n; i++) {
+		c->f[i] = vsx_logspace(fi->lo, fi->hi, i, n);
+		vsx_power_prepare(w, tr, c->f[i], p->I_o, G);
+		c->pf[i] = vsx_power_avg(w, &m, scratch);
+		c->pdd[i] = vsx_power_dd(w);
+	}
+	vsx_power_prepare(w, tr, p->freq_hz, p->I_o, G);
+	c->pdd_now = vsx_power_dd(w);
+	vsx_params q = *p;
+	for (int i = 0; i < n; i++) {
+		c->k[i] = klo + (khi - klo) * i / (n - 1);
+		*(double *)((char *)&q + ki->offset) = c->k[i];
+		vsx_power_model_from_params(&q, &m);
+		c->pk[i] = vsx_power_avg(w, &m, scratch);
+	}
+	free(scratch);
+	vsx_power_free(w);
+	free(tr);
+}
+
+void pane_power(app *a, vsx_grid *g)
+{
+	static cache c;
+	int ks = stiffness_slider(a);
+	if (a->nsliders == 0)
+		return;
+	const vsx_slider *sl = &a->sliders[ks];
+	int n = g->cols * (a->braille ? 2 : 1) - 12;
+	n = n < 16 ? 16 : n > NPTS ? NPTS : n;
+	if (memcmp(&c.p, &a->p, sizeof a->p) || c.n != n || c.which != ks) {
+		c.p = a->p;
+		c.n = n;
+		c.which = ks;
+		compute(&c, &a->p, sl->pi, sl->lo, sl->hi, n);
+	}
+	int mode = a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII;
+	int h1 = g->rows >= 14 ? g->rows / 2 : g->rows;
+	vsx_plot_spec s = { "P_avg over frequency", "f [Hz]", "W", c.f[0], c.f[n - 1], NAN, NAN,
+			    1, 1, mode, a->color };
+	vsx_plot *p1 = vsx_plot_alloc(g->cols, h1, &s);
+	if (!p1)
+		return;
+	vsx_plot_series(p1, n, c.f, c.pf, VSX_COL_CYAN, "P_avg");
+	vsx_plot_series(p1, n, c.f, c.pdd, VSX_COL_WHITE, "direct drive");
+	vsx_plot_vline(p1, a->p.freq_hz, VSX_COL_GREEN, "f");
+	vsx_plot_render(p1, g, 0, 0);
+	vsx_plot_free(p1);
+	if (h1 == g->rows)
+		return;
+	char title[64], xl[64];
+	snprintf(title, sizeof title, "P_avg over %s at %.4g Hz", sl->pi->name, a->p.freq_hz);
+	snprintf(xl, sizeof xl, "%s [%s]", sl->pi->name, sl->pi->unit);
+	vsx_plot_spec s2 = { title, xl, "W", sl->lo, sl->hi, NAN, NAN, 0, 1, mode, a->color };
+	vsx_plot *p2 = vsx_plot_alloc(g->cols, g->rows - h1, &s2);
+	if (!p2)
+		return;
+	vsx_plot_series(p2, n, c.k, c.pk, VSX_COL_CYAN, "P_avg");
+	vsx_plot_hline(p2, c.pdd_now, VSX_COL_WHITE, "direct drive");
+	vsx_plot_vline(p2, app_get(a, ks), VSX_COL_GREEN, sl->pi->name);
+	vsx_plot_render(p2, g, 0, h1);
+	vsx_plot_free(p2);
+}

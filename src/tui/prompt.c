@@ -1,0 +1,109 @@
+/* One-line editor in the status row: exact slider value, preset name. */
+#include <ctype.h>
+#include <curses.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "tui.h"
+#include "vsx/num.h"
+#include "vsx/preset.h"
+
+void prompt_start(app *a, int kind, const char *initial)
+{
+	a->prompt = kind;
+	snprintf(a->input, sizeof a->input, "%s", initial);
+	a->input_len = (int)strlen(a->input);
+}
+
+static int valid_name(const char *s)
+{
+	if (!s[0] || s[0] == '.')
+		return 0;
+	for (; *s; s++)
+		if (!(isalnum((unsigned char)*s) || *s == '-' || *s == '_' || *s == '.'))
+			return 0;
+	return 1;
+}
+
+static int finish(app *a)
+{
+	int kind = a->prompt;
+	a->prompt = PROMPT_NONE;
+	if (kind == PROMPT_VALUE) {
+		const vsx_param_info *pi = a->sliders[a->sel].pi;
+		double v;
+		if (vsx_parse_double(a->input, &v)) {
+			app_status(a, "%s: not a number: '%s'", pi->name, a->input);
+			return TUI_REDRAW;
+		}
+		if (app_set(a, pi, v) < 0)
+			return TUI_REDRAW;
+		app_status(a, "%s = %s", pi->name, a->input);
+		return TUI_RECOMPUTE;
+	}
+	/* save */
+	char dir[900], path[1024], name[160];
+	snprintf(name, sizeof name, "%s", a->input);
+	size_t n = strlen(name);
+	if (n > 7 && !strcmp(name + n - 7, ".preset"))
+		name[n - 7] = '\0';
+	if (!valid_name(name)) {
+		app_status(a, "not saved: a name of letters, digits, - _ . please");
+		return TUI_REDRAW;
+	}
+	if (app_preset_dir(dir, sizeof dir)) {
+		app_status(a, "not saved: cannot create the preset folder (XDG_CONFIG_HOME or HOME)");
+		return TUI_REDRAW;
+	}
+	snprintf(path, sizeof path, "%s/%s.preset", dir, name);
+	vsx_err e;
+	char desc[200];
+	snprintf(desc, sizeof desc, "%s: saved from the vsx explorer", name);
+	if (vsx_preset_write(path, &a->p, desc, &e))
+		app_status(a, "NOT SAVED: %s", e.msg);
+	else
+		app_status(a, "saved %s (vsx report %s reads it)", path, path);
+	return TUI_REDRAW;
+}
+
+int prompt_key(app *a, int ch)
+{
+	switch (ch) {
+	case 27: /* Esc */
+	case 7:  /* ^G */
+		a->prompt = PROMPT_NONE;
+		app_status(a, "cancelled");
+		return TUI_REDRAW;
+	case '\n':
+	case '\r':
+	case KEY_ENTER:
+		return finish(a);
+	case KEY_BACKSPACE:
+	case 127:
+	case 8:
+		if (a->input_len > 0)
+			a->input[--a->input_len] = '\0';
+		return TUI_REDRAW;
+	case 21: /* ^U */
+		a->input_len = 0;
+		a->input[0] = '\0';
+		return TUI_REDRAW;
+	default:
+		if (ch >= 32 && ch < 127 && a->input_len < (int)sizeof a->input - 1) {
+			a->input[a->input_len++] = (char)ch;
+			a->input[a->input_len] = '\0';
+		}
+		return TUI_REDRAW;
+	}
+}
+
+void prompt_draw(app *a, int row)
+{
+	char s[256];
+	if (a->prompt == PROMPT_VALUE)
+		snprintf(s, sizeof s, "%s [%s] = %s_   (Enter sets, Esc cancels)",
+			 a->sliders[a->sel].pi->name, a->sliders[a->sel].pi->unit, a->input);
+	else
+		snprintf(s, sizeof s, "save preset as: %s_   (Enter saves, Esc cancels)", a->input);
+	blit_text(a, row, 0, a->cols, s, VSX_COL_YELLOW, VSX_ATTR_BOLD);
+}

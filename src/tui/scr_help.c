@@ -1,0 +1,56 @@
+/* The help screen: every key. */
+#include <curses.h>
+
+#include "tui.h"
+
+static const char *const lines[] = {
+	"vsx explorer: keys",
+	"",
+	"  Up/Down, k/j        select a slider (Up from the first: the topology row)",
+	"  Left/Right, h/l     move the slider by a fine step",
+	"  Shift+Left/Right,   move by a coarse step",
+	"  H/L, PgUp/PgDn",
+	"  = or Enter          type an exact value",
+	"  Tab                 to the topology row and back (Left/Right choose)",
+	"  a                   snap the selected stiffness to the nearest adjustment law",
+	"                      (the frequency slider: to the nearest f_n1, f_n2, f_a)",
+	"  g                   gravity on/off",
+	"  i                   input inertia on/off (off: ideal position source)",
+	"  1 2 3 4 5           pane: Bode, Modes, Power, Map, Laws",
+	"  space               pause/run the mode animation",
+	"  u                   undo the last change",
+	"  s                   save the state as a preset ($XDG_CONFIG_HOME/vsx/presets)",
+	"  o                   open a preset from a list",
+	"  mouse               click or drag a slider bar, click a topology",
+	"  ^L                  redraw the screen",
+	"  ?                   this help",
+	"  q                   quit",
+	"",
+	"Readout: f_n1 f_n2 natural frequencies, f_a antiresonance of q_i/tau_i,",
+	"u1 u2 output amplitude of mode 1 and 2 (input = 1), P_avg mean |tau_i q_i'|,",
+	"P_dd the direct drive's, k_s,a k_s,n the stiffness laws at the frequency.",
+	"",
+	"Any key returns.",
+};
+
+static void help_draw(app *a)
+{
+	int n = (int)(sizeof lines / sizeof lines[0]);
+	for (int i = 0; i < n && i < a->rows; i++)
+		blit_text(a, i, 1, a->cols - 1, lines[i], i == 0 ? VSX_COL_CYAN : 0,
+			  i == 0 ? VSX_ATTR_BOLD : 0);
+}
+
+static int help_key(app *a, int ch)
+{
+	if (ch == 'q')
+		return TUI_QUIT;
+	if (ch == KEY_MOUSE) {
+		MEVENT ev;
+		getmouse(&ev);
+	}
+	a->scr = &screen_main;
+	return TUI_REDRAW;
+}
+
+const screen screen_help = { "help", help_draw, help_key };

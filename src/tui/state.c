@@ -1,0 +1,117 @@
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "tui.h"
+
+void app_sliders(app *a)
+{
+	static const char *const keys[] = { "k_s", "k_pi", "k_po", "k_p", "freq_hz", "amp_deg" };
+	a->nsliders = 0;
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+		const vsx_param_info *pi = vsx_param_find(keys[i]);
+		if (pi && vsx_param_applies(&a->p, pi))
+			vsx_slider_init(&a->sliders[a->nsliders++], pi);
+	}
+	if (a->sel >= a->nsliders)
+		a->sel = a->nsliders - 1;
+}
+
+void app_init(app *a, const vsx_params *p)
+{
+	memset(a, 0, sizeof *a);
+	a->p = *p;
+	a->scr = &screen_main;
+	app_sliders(a);
+	mapjob_init(&a->job);
+	app_recompute(a);
+}
+
+void app_recompute(app *a)
+{
+	vsx_err e;
+	a->rep_ok = vsx_report_compute(&a->p, &a->rep, &e) == VSX_OK;
+	if (!a->rep_ok)
+		snprintf(a->rep_err, sizeof a->rep_err, "%.250s", e.msg);
+}
+
+void app_push_undo(app *a)
+{
+	if (a->nundo == UNDO_MAX) {
+		memmove(a->undo, a->undo + 1, sizeof a->undo[0] * (UNDO_MAX - 1));
+		a->nundo--;
+	}
+	a->undo[a->nundo++] = a->p;
+}
+
+int app_undo(app *a)
+{
+	if (a->nundo == 0)
+		return 0;
+	a->p = a->undo[--a->nundo];
+	app_sliders(a);
+	return 1;
+}
+
+int app_set(app *a, const vsx_param_info *pi, double v)
+{
+	vsx_params next = a->p;
+	vsx_err e;
+	if (vsx_param_set_double(&next, pi, v, &e)) {
+		app_status(a, "%s", e.msg);
+		return -1;
+	}
+	if (vsx_param_get_double(&next, pi) == vsx_param_get_double(&a->p, pi))
+		return 1;
+	app_push_undo(a);
+	a->p = next;
+	return 0;
+}
+
+double app_get(const app *a, int slider)
+{
+	return vsx_param_get_double(&a->p, a->sliders[slider].pi);
+}
+
+void app_status(app *a, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(a->status, sizeof a->status, fmt, ap);
+	va_end(ap);
+}
+
+static int mkdirs(char *path)
+{
+	for (char *s = path + 1; *s; s++) {
+		if (*s != '/')
+			continue;
+		*s = '\0';
+		int r = mkdir(path, 0777);
+		*s = '/';
+		if (r && errno != EEXIST)
+			return -1;
+	}
+	if (mkdir(path, 0777) && errno != EEXIST)
+		return -1;
+	return 0;
+}
+
+int app_preset_dir(char *buf, size_t len)
+{
+	const char *x = getenv("XDG_CONFIG_HOME");
+	const char *home = getenv("HOME");
+	int n;
+	if (x && x[0] == '/')
+		n = snprintf(buf, len, "%s/vsx/presets", x);
+	else if (home && home[0])
+		n = snprintf(buf, len, "%s/.config/vsx/presets", home);
+	else
+		return -1;
+	if (n < 0 || (size_t)n >= len)
+		return -1;
+	return mkdirs(buf);
+}

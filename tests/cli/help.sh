@@ -1,0 +1,74 @@
+# vsx --help, --version, COMMAND --help, unknown commands
+. tests/cli/lib.sh
+
+KEYS="topology k_s k_pi k_po k_p d_s d_pi d_po d_p m_o g l I_o I_i freq_hz amp_deg periods
+trajectory harmonics trajectory_file gravity input_inertia"
+
+if ok --help; then
+	cp "$T/out" "$T/help"
+	for c in report bode map laws batch; do
+		NCHECK=$((NCHECK + 1))
+		grep -q "vsx $c " "$T/help" || fail "vsx --help does not show the usage of '$c'"
+	done
+	for opt in "--x KEY:FROM:TO:N" "--from HZ" "--to HZ" "--points N" "-o DIR" "-s KEY=VALUE" \
+		"--version" "COMMAND --help"; do
+		NCHECK=$((NCHECK + 1))
+		grep -qF -- "$opt" "$T/help" || fail "vsx --help does not mention '$opt'"
+	done
+	# the one parameter table drives --help: every key, its unit and default
+	for k in $KEYS; do
+		NCHECK=$((NCHECK + 1))
+		grep -qE "^ +$k +" "$T/help" || fail "vsx --help does not list the key '$k'"
+	done
+	NCHECK=$((NCHECK + 1))
+	grep -E '^ +k_s +' "$T/help" | grep -q 'Nm/rad' || fail "vsx --help: k_s without its unit Nm/rad"
+	NCHECK=$((NCHECK + 1))
+	grep -E '^ +freq_hz +' "$T/help" | grep -q '2\.5' || fail "vsx --help: freq_hz without its default 2.5"
+fi
+ok -h && NCHECK=$((NCHECK + 1)) && { cmp -s "$T/out" "$T/help" || fail "vsx -h differs from vsx --help"; }
+
+if ok --version; then
+	NCHECK=$((NCHECK + 1))
+	grep -qE '^vsx [0-9]+\.[0-9]+' "$T/out" && [ "$(wc -l <"$T/out")" -eq 1 ] ||
+		fail "vsx --version: want one line 'vsx X.Y...', got '$(cat "$T/out")'"
+	NCHECK=$((NCHECK + 1))
+	v=$(sed -n 's/^VERSION *= *//p' Makefile)
+	grep -qF "$v" "$T/out" || fail "vsx --version '$(cat "$T/out")' lacks the Makefile's VERSION $v"
+fi
+
+for c in report bode map laws batch; do
+	if ok "$c" --help; then
+		NCHECK=$((NCHECK + 1))
+		grep -q "^usage: vsx $c" "$T/out" || fail "vsx $c --help: no 'usage: vsx $c' line"
+	fi
+done
+# the options each command documents
+for pair in "bode --from" "bode --to" "bode --points" "laws --from" "laws --points" \
+	"map --x" "map --y" "map --z" "map --format" "report -s" "batch -o" "batch [output]"; do
+	c=${pair%% *}
+	o=${pair#* }
+	run "$c" --help
+	NCHECK=$((NCHECK + 1))
+	grep -qF -- "$o" "$T/out" || fail "vsx $c --help does not mention '$o'"
+done
+# the output columns are named in each command's help
+run bode --help
+for col in freq_hz mag_qo_db phase_qo_deg mag_qi_db phase_qi_deg; do
+	NCHECK=$((NCHECK + 1))
+	grep -q "$col" "$T/out" || fail "vsx bode --help does not name the column $col"
+done
+run laws --help
+for col in freq_hz k_s_antiresonance k_s_natural k_p_natural; do
+	NCHECK=$((NCHECK + 1))
+	grep -q "$col" "$T/out" || fail "vsx laws --help does not name the column $col"
+done
+# --help stops the parsing: what follows it is not looked at
+ok map --help --x nonsense
+ok report --help -s k_s=-3
+
+# one word is `vsx [PRESET]` (the explorer): a missing preset of that name
+err 2 "frobnicate" frobnicate
+err 2 "unknown command or option '--frob'" --frob
+err 2 "unknown command or option" frobnicate extra
+
+finish

@@ -1,0 +1,304 @@
+# Shared helpers of the command-line tests; sourced by tests/cli/*.sh as
+#     . tests/cli/lib.sh
+# Each test script gets the vsx binary as $1 and runs from the repo root.
+# It prints one FAIL line per failed check and exits non-zero on failure.
+# Run by itself (make check runs every tests/cli/*.sh), this file tests
+# its own helpers: that they catch what they are meant to catch.
+
+VSX=${1:-}
+if [ -z "$VSX" ]; then
+	echo "usage: sh $0 VSX_BINARY" >&2
+	exit 2
+fi
+case $VSX in
+/*) ;;
+*) VSX=$(pwd)/$VSX ;;
+esac
+if [ ! -x "$VSX" ]; then
+	echo "$0: no executable vsx at $VSX" >&2
+	exit 2
+fi
+T=$(mktemp -d "${TMPDIR:-/tmp}/vsx-cli.XXXXXX") || exit 2
+trap 'rm -rf "$T"' EXIT
+trap 'exit 130' INT TERM
+NCHECK=0
+NFAIL=0
+LAST=
+
+# the Table 2 defaults (the built-in preset), and G = m_o g l
+I_O=0.93
+I_I=1.15
+G_DEF=$(awk 'BEGIN { printf "%.17g", 6.81 * 9.81 * 0.35 }')
+
+fail() {
+	NFAIL=$((NFAIL + 1))
+	echo "FAIL: $*"
+}
+
+# finish: last line of every script
+finish() {
+	echo "$(basename "$0" .sh): $NCHECK checks, $NFAIL failed"
+	[ "$NFAIL" -eq 0 ]
+	exit $?
+}
+
+# run ARGS...: vsx ARGS >$T/out 2>$T/err, status in RC
+run() {
+	LAST="vsx $*"
+	"$VSX" "$@" >"$T/out" 2>"$T/err"
+	RC=$?
+}
+
+# ok ARGS...: vsx succeeds (status 0) and prints nothing on stderr
+ok() {
+	run "$@"
+	NCHECK=$((NCHECK + 1))
+	if [ "$RC" -ne 0 ] || [ -s "$T/err" ]; then
+		fail "$LAST: exit status $RC, stderr: $(head -c 300 "$T/err")"
+		return 1
+	fi
+	return 0
+}
+
+# err STATUS MESSAGE ARGS...: vsx exits STATUS, prints nothing on stdout
+# and a 'vsx: ' line on stderr that contains MESSAGE (a fixed string)
+err() {
+	e_st=$1
+	e_msg=$2
+	shift 2
+	run "$@"
+	NCHECK=$((NCHECK + 1))
+	if [ "$RC" -ne "$e_st" ]; then
+		fail "$LAST: exit status $RC, want $e_st (stderr: $(head -c 300 "$T/err"))"
+	elif [ -s "$T/out" ]; then
+		fail "$LAST: printed on stdout on error: $(head -c 200 "$T/out")"
+	elif ! grep -q '^vsx: ' "$T/err"; then
+		fail "$LAST: no 'vsx: ' message on stderr, got: $(head -c 300 "$T/err")"
+	elif ! grep -qF -- "$e_msg" "$T/err"; then
+		fail "$LAST: stderr lacks '$e_msg', got: $(head -c 300 "$T/err")"
+	fi
+}
+
+# err_re STATUS ERE ARGS...: as err, MESSAGE an extended regular expression
+err_re() {
+	e_st=$1
+	e_msg=$2
+	shift 2
+	run "$@"
+	NCHECK=$((NCHECK + 1))
+	if [ "$RC" -ne "$e_st" ]; then
+		fail "$LAST: exit status $RC, want $e_st (stderr: $(head -c 300 "$T/err"))"
+	elif [ -s "$T/out" ]; then
+		fail "$LAST: printed on stdout on error: $(head -c 200 "$T/out")"
+	elif ! grep -qE -- "$e_msg" "$T/err"; then
+		fail "$LAST: stderr does not match /$e_msg/, got: $(head -c 300 "$T/err")"
+	fi
+}
+
+# val KEY [FILE]: the value of KEY in a report (default: the last output)
+val() {
+	while IFS='	' read -r v_k v_v; do
+		if [ "$v_k" = "$1" ]; then
+			echo "$v_v"
+			return
+		fi
+	done <"${2:-$T/out}"
+	echo
+}
+
+# is DESC GOT WANT: string equality
+is() {
+	NCHECK=$((NCHECK + 1))
+	[ "$2" = "$3" ] || fail "$1: got '$2', want '$3'"
+}
+
+# near DESC GOT WANT RELTOL [ABSTOL]: numbers agree; 'nan' matches only 'nan'
+near() {
+	NCHECK=$((NCHECK + 1))
+	awk -v g="$2" -v w="$3" -v r="$4" -v a="${5:-0}" "$AWKLIB"'
+	BEGIN { exit !near(g, w, r, a) }' ||
+		fail "$1: got '$2', want '$3' (relative tolerance $4${5:+, absolute $5})"
+}
+
+# check_awk DESC PROGRAM FILE [awk -v assignments...]: PROGRAM (with
+# AWKLIB's functions) prints what is wrong and exits non-zero on failure
+check_awk() {
+	c_desc=$1
+	c_prog=$2
+	c_file=$3
+	shift 3
+	NCHECK=$((NCHECK + 1))
+	c_out=$(awk -F "${FS_CHAR:-	}" "$@" "$AWKLIB$c_prog" "$c_file" 2>&1) ||
+		fail "$c_desc: $(printf '%s' "$c_out" | head -n 5)"
+}
+
+# compute X: awk arithmetic with AWKLIB, printed with 17 digits
+compute() {
+	awk "$AWKLIB"'BEGIN { printf "%.17g\n", '"$1"' }'
+}
+
+# Independent formulas (not vsx code): the undamped linear model of Eq. (1)
+# about q_o = 0 (NOTES.md), K = [[ks+kpo+G, -ks], [-ks, ks+kpi]],
+# M = diag(Io, Ii); the laws of NOTES.md; magnitudes and phases of the
+# transfer functions with the full damping matrix by complex arithmetic.
+AWKLIB='
+function abs(x) { return x < 0 ? -x : x }
+function pi_() { return atan2(0, -1) }
+function near(g, w, rel, ab,   m) {
+	if (g == "" || w == "") return 0
+	if (g == "nan" || w == "nan") return g "" == w ""
+	m = abs(g) > abs(w) ? abs(g) : abs(w)
+	return abs(g - w) <= rel * m + ab
+}
+# eigenvalue lam_k (k = 1, 2; lam_1 <= lam_2) of det(K - lam M) = 0
+function lam(k, Io, Ii, ks, kpi, kpo, G,   a, b, c, d, l2) {
+	a = Io * Ii
+	b = -(Io * (ks + kpi) + Ii * (ks + kpo + G))
+	c = (ks + kpo + G) * (ks + kpi) - ks * ks
+	d = sqrt(b * b - 4 * a * c)
+	l2 = (-b + d) / (2 * a)
+	return k == 2 ? l2 : c / (a * l2)
+}
+function fn(k, Io, Ii, ks, kpi, kpo, G) {
+	return sqrt(lam(k, Io, Ii, ks, kpi, kpo, G)) / (2 * pi_())
+}
+# antiresonance of q_i/tau_i: zero of Io s^2 + ks + kpo + G
+function fa(Io, ks, kpo, G) { return sqrt((ks + kpo + G) / Io) / (2 * pi_()) }
+# mode shape u = [u_o, 1]: second row of (K - lam M) u = 0
+function uo(k, Io, Ii, ks, kpi, kpo, G) {
+	return (ks + kpi - lam(k, Io, Ii, ks, kpi, kpo, G) * Ii) / ks
+}
+function pos(v) { return v > 0 ? v : "nan" }
+function w_(f) { return 2 * pi_() * f }
+function law_a(f, Io, G, kpo,   w) { w = w_(f); return pos(Io * w * w - G - kpo) }
+function law_n(f, Io, Ii, G, kpi, kpo,   w, A, B) {
+	w = w_(f); A = G + kpo - Io * w * w; B = kpi - Ii * w * w
+	return A + B == 0 ? "nan" : pos(-A * B / (A + B))
+}
+function law_p(f, Io, Ii, G,   w) { w = w_(f); return pos((Ii + Io) * w * w - G) }
+# complex helpers: results in CR, CI
+function cmul(ar, ai, br, bi) { CR = ar * br - ai * bi; CI = ar * bi + ai * br }
+function db(r, i) { return 20 * log(sqrt(r * r + i * i)) / log(10) }
+function deg(r, i) { return atan2(i, r) * 180 / pi_() }
+# frequency response of the two-inertia model at f Hz, damping included:
+# sets MQO, PQO (q_o/tau_i) and MQI, PQI (q_i/tau_i), phases in (-180, 180]
+function tf(f, Io, Ii, ks, kpi, kpo, G, ds, dpi, dpo,
+	    w, a11r, a11i, a22r, a22i, a12r, a12i, dr, di, tr, ti) {
+	w = w_(f)
+	a11r = ks + kpo + G - w * w * Io; a11i = w * (ds + dpo)
+	a22r = ks + kpi - w * w * Ii;     a22i = w * (ds + dpi)
+	a12r = -ks;                       a12i = -w * ds
+	cmul(a11r, a11i, a22r, a22i); dr = CR; di = CI
+	cmul(a12r, a12i, a12r, a12i); dr -= CR; di -= CI
+	MQO = db(-a12r, -a12i) - db(dr, di); PQO = deg(-a12r, -a12i) - deg(dr, di)
+	MQI = db(a11r, a11i) - db(dr, di);   PQI = deg(a11r, a11i) - deg(dr, di)
+}
+# PEA, Eq. (3): q_o/tau_i = 1 / ((Ii + Io) s^2 + dp s + kp + G)
+function tf_pea(f, Io, Ii, kp, G, dp,   w) {
+	w = w_(f)
+	MQO = -db(kp + G - w * w * (Ii + Io), w * dp); PQO = -deg(kp + G - w * w * (Ii + Io), w * dp)
+}
+# ideal position source at the input (input_inertia = off), NOTES.md:
+# q_o/q_i = (ds s + ks) / (Io s^2 + (ds + dpo) s + ks + kpo + G)
+function tf_src(f, Io, ks, kpo, G, ds, dpo,   w) {
+	w = w_(f)
+	MQO = db(ks, w * ds) - db(ks + kpo + G - w * w * Io, w * (ds + dpo))
+	PQO = deg(ks, w * ds) - deg(ks + kpo + G - w * w * Io, w * (ds + dpo))
+}
+# a - b folded into (-180, 180]
+function dphase(a, b,   d) {
+	d = a - b
+	while (d > 180) d -= 360
+	while (d <= -180) d += 360
+	return d
+}
+'
+
+# awk_power TOPO KS KPI KPO KP IO II G FREQ HARMONICS N: prints
+# "p_avg p_dd p_peak" by the inverse dynamics of Section 2.3 (NOTES.md),
+# sampled densely (N points over one period, analytic derivatives of
+# q_o = sum A_k sin(k w t + phi_k), HARMONICS as AMP/PHASE,... in deg).
+# The plain mean of |P| errs by O(1/N^2): about 1e-9 relative at N = 1e5.
+awk_power() {
+	awk -v topo="$1" -v ks="$2" -v kpi="$3" -v kpo="$4" -v kp="$5" -v Io="$6" -v Ii="$7" \
+		-v G="$8" -v f="$9" -v harm="${10}" -v N="${11}" '
+	BEGIN {
+		pi = atan2(0, -1); w = 2 * pi * f; d2r = pi / 180
+		nh = split(harm, hl, ",")
+		for (h = 1; h <= nh; h++) {
+			split(hl[h], ap, "/"); A[h] = ap[1] * d2r; ph[h] = ap[2] * d2r
+		}
+		sum = 0; sdd = 0; peak = 0
+		for (j = 0; j < N; j++) {
+			t = j / (N * f)
+			q = q1 = q2 = q3 = q4 = 0
+			for (h = 1; h <= nh; h++) {
+				kw = h * w; s = sin(kw * t + ph[h]); c = cos(kw * t + ph[h])
+				q += A[h] * s; q1 += A[h] * kw * c; q2 -= A[h] * kw * kw * s
+				q3 -= A[h] * kw * kw * kw * c; q4 += A[h] * kw * kw * kw * kw * s
+			}
+			sq = sin(q); cq = cos(q)
+			to = Io * q2 + G * sq
+			to1 = Io * q3 + G * cq * q1
+			to2 = Io * q4 + G * (cq * q2 - sq * q1 * q1)
+			if (topo == "pea") {
+				P = ((Ii + Io) * q2 + G * sq + kp * q) * q1
+			} else {
+				ts = to + kpo * q; ts1 = to1 + kpo * q1; ts2 = to2 + kpo * q2
+				qi = q + ts / ks; qi1 = q1 + ts1 / ks; qi2 = q2 + ts2 / ks
+				P = (Ii * qi2 + ts + kpi * qi) * qi1
+			}
+			if (P < 0) P = -P
+			sum += P
+			if (P > peak) peak = P
+			pd = to * q1
+			sdd += pd < 0 ? -pd : pd
+		}
+		printf "%.17g %.17g %.17g\n", sum / N, sdd / N, peak
+	}'
+}
+
+# nth WORD_INDEX STRING: a word of a string
+nth() {
+	set -- $1 $2
+	shift "$1"
+	echo "$1"
+}
+
+# --- run directly: the helpers' own test ----------------------------------------
+case $0 in
+*/lib.sh | lib.sh)
+	# expect_fails N DESC COMMAND...: COMMAND (a helper) records N failures
+	expect_fails() {
+		x_n=$1
+		x_desc=$2
+		shift 2
+		x_got=$(NFAIL=0; "$@" >/dev/null; echo "$NFAIL")
+		NCHECK=$((NCHECK + 1))
+		[ "$x_got" = "$x_n" ] || { NFAIL=$((NFAIL + 1)); echo "FAIL: lib.sh: $x_desc: $x_got failures, want $x_n"; }
+	}
+	expect_fails 0 "near: equal within the tolerance" near t 1 1.000001 1e-5
+	expect_fails 1 "near: beyond the relative tolerance" near t 1 1.0001 1e-5
+	expect_fails 0 "near: within the absolute tolerance" near t 0 1e-9 0 1e-8
+	expect_fails 1 "near: nan against a number" near t nan 1 1
+	expect_fails 1 "near: a number against nan" near t 1 nan 1
+	expect_fails 0 "near: nan against nan" near t nan nan 0
+	expect_fails 1 "near: an empty value (a missing key)" near t "" 1 1
+	expect_fails 0 "is: equal strings" is t a a
+	expect_fails 1 "is: different strings" is t a b
+	expect_fails 0 "ok: vsx --version" ok --version
+	expect_fails 1 "ok: a failing command" ok report -s k_s=-3
+	expect_fails 0 "err: the status and message" err 2 "k_s" report -s k_s=-3
+	expect_fails 1 "err: a wrong message" err 2 "no such text" report -s k_s=-3
+	expect_fails 1 "err: a command that succeeds" err 2 "" report
+	expect_fails 1 "err_re: a wrong pattern" err_re 2 "^nothing$" report -s k_s=-3
+	expect_fails 0 "check_awk: a passing program" check_awk t '{ }' /dev/null
+	expect_fails 1 "check_awk: a failing program" check_awk t 'END { exit 1 }' /dev/null
+	printf 'a\t1\nb\t2\n' >"$T/kv"
+	is "val: a key's value" "$(val b "$T/kv")" 2
+	is "val: a missing key is empty" "$(val c "$T/kv")" ""
+	is "nth: the second word" "$(nth 2 "x y z")" y
+	near "compute: awk arithmetic" "$(compute "law_p(1, 1, 1, 0)")" "$(compute "8 * pi_() * pi_()")" 1e-15
+	finish
+	;;
+esac

@@ -1,0 +1,635 @@
+/* The plot: ticks, autoscaling, infinite and missing values, the heat
+ * map, frame, legend, and that no size crashes or draws outside. */
+#include <limits.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "vsx/plot.h"
+
+#define TOL 1e-12
+
+static void check_ticks(const vsx_tick *t, int n, int want_n, const double *v,
+			const char *const *labels)
+{
+	assert_int_equal(n, want_n);
+	for (int i = 0; i < n; i++) {
+		assert_true(fabs(t[i].v - v[i]) <= TOL * fmax(1, fabs(v[i])));
+		assert_string_equal(t[i].label, labels[i]);
+	}
+}
+
+static void test_ticks_linear(void **state)
+{
+	(void)state;
+	vsx_tick t[64];
+	int n = vsx_ticks_linear(0, 10, 6, t, 64);
+	check_ticks(t, n, 6, (double[]){ 0, 2, 4, 6, 8, 10 },
+		    (const char *const[]){ "0", "2", "4", "6", "8", "10" });
+	/* every label with the decimals of the step */
+	n = vsx_ticks_linear(0, 1, 6, t, 64);
+	check_ticks(t, n, 6, (double[]){ 0, 0.2, 0.4, 0.6, 0.8, 1 },
+		    (const char *const[]){ "0.0", "0.2", "0.4", "0.6", "0.8", "1.0" });
+	n = vsx_ticks_linear(-1.5, 2.5, 5, t, 64);
+	check_ticks(t, n, 4, (double[]){ -1, 0, 1, 2 },
+		    (const char *const[]){ "-1", "0", "1", "2" });
+	n = vsx_ticks_linear(0.003, 0, 4, t, 64); /* reversed */
+	check_ticks(t, n, 4, (double[]){ 0, 0.001, 0.002, 0.003 },
+		    (const char *const[]){ "0.000", "0.001", "0.002", "0.003" });
+	n = vsx_ticks_linear(-100, 20, 7, t, 64);
+	check_ticks(t, n, 7, (double[]){ -100, -80, -60, -40, -20, 0, 20 },
+		    (const char *const[]){ "-100", "-80", "-60", "-40", "-20", "0", "20" });
+	n = vsx_ticks_linear(0.1, 3.5, 8, t, 64);
+	check_ticks(t, n, 7, (double[]){ 0.5, 1, 1.5, 2, 2.5, 3, 3.5 },
+		    (const char *const[]){ "0.5", "1.0", "1.5", "2.0", "2.5", "3.0", "3.5" });
+	/* big numbers in exponent form */
+	n = vsx_ticks_linear(0, 2e6, 3, t, 64);
+	check_ticks(t, n, 3, (double[]){ 0, 1e6, 2e6 },
+		    (const char *const[]){ "0", "1e6", "2e6" });
+	/* no "-0" from rounding noise */
+	n = vsx_ticks_linear(-0.3, 0.3, 7, t, 64);
+	assert_int_equal(n, 7);
+	assert_string_equal(t[3].label, "0.0");
+	/* the cap, and input that gives nothing */
+	assert_int_equal(vsx_ticks_linear(0, 10, 6, t, 3), 3);
+	assert_int_equal(vsx_ticks_linear(NAN, 10, 6, t, 64), 0);
+	assert_int_equal(vsx_ticks_linear(0, INFINITY, 6, t, 64), 0);
+	/* never too many, even for absurd requests */
+	assert_true(vsx_ticks_linear(-1e308, 1e308, 1000000, t, 64) <= 64);
+	assert_true(vsx_ticks_linear(1e15, 1e15 + 1, 5, t, 64) <= 64);
+}
+
+static void test_ticks_round_out(void **state)
+{
+	(void)state;
+	double lo = 0.3, hi = 9.7;
+	vsx_ticks_round_out(&lo, &hi, 6, 0);
+	assert_true(lo == 0 && hi == 10);
+	lo = -3.7;
+	hi = 12.2;
+	vsx_ticks_round_out(&lo, &hi, 5, 0);
+	assert_true(lo == -5 && hi == 15);
+	lo = -95.3;
+	hi = 17.1;
+	vsx_ticks_round_out(&lo, &hi, 7, 0);
+	assert_true(lo == -100 && hi == 20);
+	/* a constant is widened, never divided by */
+	lo = hi = 5;
+	vsx_ticks_round_out(&lo, &hi, 5, 0);
+	assert_true(lo == 4.5 && hi == 5.5);
+	lo = hi = 0;
+	vsx_ticks_round_out(&lo, &hi, 5, 0);
+	assert_true(lo == -1 && hi == 1);
+	lo = hi = -2e-7;
+	vsx_ticks_round_out(&lo, &hi, 5, 0);
+	assert_true(lo < -2e-7 && hi > -2e-7 && isfinite(lo) && isfinite(hi));
+	/* spanning zero with maxn 2 still ends near the data */
+	lo = -100;
+	hi = 20;
+	vsx_ticks_round_out(&lo, &hi, 2, 0);
+	assert_true(lo == -100 && hi == 100);
+	/* log: to decades */
+	lo = 0.5;
+	hi = 3.5;
+	vsx_ticks_round_out(&lo, &hi, 5, 1);
+	assert_true(lo == 0.1 && hi == 10);
+	lo = 1;
+	hi = 1000;
+	vsx_ticks_round_out(&lo, &hi, 5, 1);
+	assert_true(lo == 1 && hi == 1000);
+	lo = hi = 10;
+	vsx_ticks_round_out(&lo, &hi, 5, 1);
+	assert_true(lo == 1 && hi == 100);
+	lo = hi = 3;
+	vsx_ticks_round_out(&lo, &hi, 5, 1);
+	assert_true(lo == 1 && hi == 10);
+	/* non-finite input is left alone */
+	lo = NAN;
+	hi = 1;
+	vsx_ticks_round_out(&lo, &hi, 5, 0);
+	assert_true(isnan(lo) && hi == 1);
+}
+
+static void test_ticks_log(void **state)
+{
+	(void)state;
+	vsx_tick t[256];
+	/* decades labelled, 2..9 minor */
+	int n = vsx_ticks_log(0.1, 10, 10, t, 256);
+	assert_int_equal(n, 19);
+	for (int i = 0; i < n; i++) {
+		int decade = i % 9 == 0;
+		assert_int_equal(t[i].major, decade);
+		assert_int_equal(t[i].label[0] != '\0', decade);
+	}
+	assert_string_equal(t[0].label, "0.1");
+	assert_string_equal(t[9].label, "1");
+	assert_string_equal(t[18].label, "10");
+	assert_true(fabs(t[1].v - 0.2) < TOL && fabs(t[10].v - 2) < TOL);
+	/* too many decades for maxn: every third labelled, exponent form */
+	n = vsx_ticks_log(1, 1e6, 3, t, 256);
+	int nl = 0;
+	const char *want[] = { "1", "1e3", "1e6" };
+	for (int i = 0; i < n; i++)
+		if (t[i].label[0]) {
+			assert_true(nl < 3);
+			assert_string_equal(t[i].label, want[nl]);
+			nl++;
+		}
+	assert_int_equal(nl, 3);
+	/* under two decades: 2 and 5 labelled too */
+	n = vsx_ticks_log(0.3, 5, 6, t, 256);
+	assert_int_equal(n, 12); /* 0.3 .. 0.9, 1 .. 5 */
+	const char *lab[] = { "", "", "0.5", "", "", "", "", "1", "2", "", "", "5" };
+	for (int i = 0; i < n; i++)
+		assert_string_equal(t[i].label, lab[i]);
+	/* narrower still: linear ticks */
+	n = vsx_ticks_log(2, 4, 5, t, 256);
+	check_ticks(t, n, 5, (double[]){ 2, 2.5, 3, 3.5, 4 },
+		    (const char *const[]){ "2.0", "2.5", "3.0", "3.5", "4.0" });
+	/* many decades: no minors, within the cap */
+	n = vsx_ticks_log(1e-300, 1e300, 7, t, 256);
+	assert_true(n > 0 && n <= 256);
+	for (int i = 0; i < n; i++)
+		assert_int_equal(t[i].major, 1);
+	assert_int_equal(vsx_ticks_log(0, 10, 5, t, 256), 0);
+	assert_int_equal(vsx_ticks_log(-1, 10, 5, t, 256), 0);
+	assert_int_equal(vsx_ticks_log(10, 1, 5, t, 256), 0);
+}
+
+/* ---- plots ---- */
+
+static vsx_plot_spec spec(int mode)
+{
+	vsx_plot_spec s = { NULL, NULL, NULL, NAN, NAN, NAN, NAN, 0, 0, mode, 0 };
+	return s;
+}
+
+static const char *cell(const vsx_grid *g, int col, int row)
+{
+	return g->cells[row * g->cols + col].text;
+}
+
+static int blank(const vsx_grid *g, int col, int row)
+{
+	const char *t = cell(g, col, row);
+	return !*t || !strcmp(t, " ");
+}
+
+/* a row as text, blanks as spaces, trailing blanks dropped */
+static char *row_text(const vsx_grid *g, int row, char *buf, size_t n)
+{
+	size_t len = 0;
+	buf[0] = '\0';
+	for (int c = 0; c < g->cols; c++) {
+		const char *t = cell(g, c, row);
+		if (!*t)
+			t = " ";
+		size_t l = strlen(t);
+		assert_true(len + l < n);
+		memcpy(buf + len, t, l);
+		len += l;
+	}
+	while (len && buf[len - 1] == ' ')
+		len--;
+	buf[len] = '\0';
+	return buf;
+}
+
+static void test_autoscale(void **state)
+{
+	(void)state;
+	vsx_plot_spec s = spec(VSX_CANVAS_ASCII);
+	/* the data range, y rounded outward to ticks */
+	vsx_plot *p = vsx_plot_alloc(40, 20, &s);
+	double x[] = { 1, 2, 3, 4 }, y[] = { 0.3, 9.7, 4, NAN };
+	vsx_plot_series(p, 4, x, y, 0, NULL);
+	double x0, x1, y0, y1;
+	vsx_plot_range(p, &x0, &x1, &y0, &y1);
+	assert_true(x0 == 1 && x1 == 3); /* x of a NAN y is no data */
+	assert_true(y0 == 0 && y1 == 10);
+	vsx_plot_free(p);
+
+	/* a constant series */
+	p = vsx_plot_alloc(40, 20, &s);
+	double c[] = { 5, 5, 5, 5 };
+	vsx_plot_series(p, 4, x, c, 0, NULL);
+	vsx_plot_range(p, &x0, &x1, &y0, &y1);
+	assert_true(isfinite(y0) && isfinite(y1) && y0 < 5 && y1 > 5);
+	vsx_grid g;
+	assert_int_equal(vsx_grid_alloc(&g, 40, 20), 0);
+	vsx_plot_render(p, &g, 0, 0);
+	vsx_plot_free(p);
+
+	/* one point: both ranges widened */
+	p = vsx_plot_alloc(40, 20, &s);
+	vsx_plot_series(p, 1, x, c, 0, NULL);
+	vsx_plot_range(p, &x0, &x1, &y0, &y1);
+	assert_true(x0 < 1 && x1 > 1 && y0 < 5 && y1 > 5);
+	vsx_plot_render(p, &g, 0, 0);
+	vsx_plot_free(p);
+
+	/* infinities do not take part; a fixed end stays */
+	s.ymin = 0;
+	p = vsx_plot_alloc(40, 20, &s);
+	double yi[] = { 1, INFINITY, 7.5, -INFINITY };
+	vsx_plot_series(p, 4, x, yi, 0, NULL);
+	vsx_plot_range(p, &x0, &x1, &y0, &y1);
+	assert_true(x0 == 1 && x1 == 4 && y0 == 0 && y1 == 8);
+	vsx_plot_free(p);
+
+	/* fixed ranges, and no data at all */
+	s.ymin = -1;
+	s.ymax = 2;
+	s.xmin = 10;
+	s.xmax = 0; /* reversed: swapped */
+	p = vsx_plot_alloc(40, 20, &s);
+	vsx_plot_range(p, &x0, &x1, &y0, &y1);
+	assert_true(x0 == 0 && x1 == 10 && y0 == -1 && y1 == 2);
+	vsx_plot_free(p);
+	s = spec(VSX_CANVAS_ASCII);
+	s.xlog = s.ylog = 1;
+	p = vsx_plot_alloc(40, 20, &s);
+	vsx_plot_range(p, &x0, &x1, &y0, &y1);
+	assert_true(x0 > 0 && x1 > x0 && y0 > 0 && y1 > y0);
+	/* log: non-positive values take no part */
+	double lx[] = { -1, 0, 0.2, 30 }, ly[] = { 5, 5, 0.5, 0 };
+	vsx_plot_series(p, 4, lx, ly, 0, NULL);
+	vsx_plot_range(p, &x0, &x1, &y0, &y1);
+	assert_true(x0 == 0.2 && x1 == 30);
+	assert_true(y0 == 0.1 && y1 == 1);
+	vsx_plot_render(p, &g, 0, 0);
+	vsx_plot_free(p);
+	vsx_grid_free(&g);
+}
+
+/* the grid cell of data (x, y) for a plot whose area is (c, r, w, h)
+ * and ranges [x0, x1] x [y0, y1], linear */
+static void data_cell(int mode, int c, int r, int w, int h, double x0, double x1, double y0,
+		      double y1, double x, double y, int *col, int *row)
+{
+	int dx = mode == VSX_CANVAS_BRAILLE ? 2 : 1, dy = mode == VSX_CANVAS_BRAILLE ? 4 : 2;
+	*col = c + (int)lround((x - x0) / (x1 - x0) * (w * dx - 1)) / dx;
+	*row = r + (int)lround((y1 - y) / (y1 - y0) * (h * dy - 1)) / dy;
+}
+
+static void test_inf_and_nan(void **state)
+{
+	(void)state;
+	for (int mode = 0; mode < 2; mode++) {
+		vsx_plot_spec s = spec(mode);
+		s.xmin = 0;
+		s.xmax = 20;
+		vsx_plot *p = vsx_plot_alloc(50, 16, &s);
+		double x[21], y[21];
+		for (int i = 0; i <= 20; i++) {
+			x[i] = i;
+			y[i] = 0;
+		}
+		y[5] = INFINITY;
+		y[15] = -INFINITY;
+		y[10] = NAN;
+		vsx_plot_series(p, 21, x, y, 0, NULL);
+		double x0, x1, y0, y1;
+		vsx_plot_range(p, &x0, &x1, &y0, &y1);
+		assert_true(y0 < 0 && y1 > 0); /* the finite zeros, widened */
+		int c, r, w, h;
+		assert_int_equal(vsx_plot_area(p, &c, &r, &w, &h), 1);
+		vsx_grid g;
+		assert_int_equal(vsx_grid_alloc(&g, 50, 16), 0);
+		vsx_plot_render(p, &g, 0, 0);
+		int col, row;
+		/* +inf reaches the top row, -inf the bottom one */
+		data_cell(mode, c, r, w, h, x0, x1, y0, y1, 5, 0, &col, &row);
+		assert_false(blank(&g, col, r));
+		data_cell(mode, c, r, w, h, x0, x1, y0, y1, 15, 0, &col, &row);
+		assert_false(blank(&g, col, r + h - 1));
+		/* the top dot row in ASCII is the upper dot: '\'' or ':' */
+		if (mode == VSX_CANVAS_ASCII) {
+			data_cell(mode, c, r, w, h, x0, x1, y0, y1, 5, 0, &col, &row);
+			assert_true(!strcmp(cell(&g, col, r), "'") || !strcmp(cell(&g, col, r), ":"));
+		}
+		/* NAN breaks the line: a gap between x = 9 and x = 11 */
+		int c9, c11;
+		data_cell(mode, c, r, w, h, x0, x1, y0, y1, 9, 0, &c9, &row);
+		data_cell(mode, c, r, w, h, x0, x1, y0, y1, 11, 0, &c11, &row);
+		assert_true(c11 - c9 >= 2);
+		for (int k = c9 + 1; k < c11; k++)
+			assert_true(blank(&g, k, row));
+		assert_false(blank(&g, c9 - 1, row));
+		assert_false(blank(&g, c11 + 1, row));
+		vsx_grid_free(&g);
+		vsx_plot_free(p);
+	}
+}
+
+static void test_heat(void **state)
+{
+	(void)state;
+	/* quadrants: bottom-left 0, bottom-right 1, top-left 0.5, top-right NAN */
+	const double z[4] = { 0, 1, 0.5, NAN };
+	const char *ascii[4] = { "", "@", "+", "" }; /* " .:-=+*#%@": levels 0, 9, 5 */
+	const char *utf8[4] = { "", "\xe2\x96\x88", "\xe2\x96\x92", "" }; /* " ░▒▓█": 0, 4, 2 */
+	for (int mode = 0; mode < 2; mode++) {
+		vsx_plot_spec s = spec(mode);
+		s.xmin = s.ymin = 0;
+		s.xmax = s.ymax = 1;
+		vsx_plot *p = vsx_plot_alloc(24, 11, &s);
+		vsx_plot_heat(p, 2, 2, z, 0, 1, 0);
+		int c, r, w, h;
+		assert_int_equal(vsx_plot_area(p, &c, &r, &w, &h), 1);
+		assert_true(w % 2 == 0 && h % 2 == 0 && w >= 4 && h >= 4);
+		vsx_grid g;
+		assert_int_equal(vsx_grid_alloc(&g, 24, 11), 0);
+		vsx_plot_render(p, &g, 0, 0);
+		const char *const *want = mode == VSX_CANVAS_ASCII ? ascii : utf8;
+		for (int row = 0; row < h; row++)
+			for (int k = 0; k < w; k++) {
+				int iz = (row < h / 2 ? 2 : 0) + (k < w / 2 ? 0 : 1);
+				assert_string_equal(cell(&g, c + k, r + row), want[iz]);
+			}
+		/* a line is drawn over the shading; in ASCII with characters
+		 * that are no shade where it crosses one */
+		double lx[] = { 0, 1 }, ly[] = { 0.75, 0.75 };
+		vsx_plot_series(p, 2, lx, ly, 0, NULL);
+		vsx_plot_render(p, &g, 0, 0);
+		int row = r + (int)lround(0.25 * (h * (mode ? 4 : 2) - 1)) / (mode ? 4 : 2);
+		for (int k = 0; k < w; k++) {
+			const unsigned char *t = (const unsigned char *)cell(&g, c + k, row);
+			if (mode)
+				assert_true(t[0] == 0xE2 && (t[1] & 0xFC) == 0xA0); /* braille */
+			else if (k < w / 2)
+				assert_true(t[0] && strchr("',;", t[0]) != NULL);
+			else
+				assert_true(t[0] && strchr("'.:", t[0]) != NULL);
+		}
+		vsx_grid_free(&g);
+		vsx_plot_free(p);
+	}
+	/* a log scale, and the range from the data */
+	vsx_plot_spec s = spec(VSX_CANVAS_ASCII);
+	s.xmin = s.ymin = 0;
+	s.xmax = s.ymax = 1;
+	vsx_plot *p = vsx_plot_alloc(24, 11, &s);
+	const double zl[4] = { 1, 10, 100, 1000 }; /* t = 0, 1/3, 2/3, 1 */
+	vsx_plot_heat(p, 4, 1, zl, NAN, NAN, 1);
+	int c, r, w, h;
+	vsx_plot_area(p, &c, &r, &w, &h);
+	vsx_grid g;
+	assert_int_equal(vsx_grid_alloc(&g, 24, 11), 0);
+	vsx_plot_render(p, &g, 0, 0);
+	const char *want[4] = { "", "-", "*", "@" };
+	for (int k = 0; k < w; k++) {
+		int iz = (int)((k + 0.5) / w * 4);
+		assert_string_equal(cell(&g, c + k, r), want[iz]);
+	}
+	vsx_grid_free(&g);
+	vsx_plot_free(p);
+}
+
+static void test_frame_legend(void **state)
+{
+	(void)state;
+	char buf[1024];
+	vsx_plot_spec s = { "Title", "f [Hz]", "|G| [dB]", 0.1, 10, NAN, NAN, 1, 0,
+			    VSX_CANVAS_ASCII, 1 };
+	vsx_plot *p = vsx_plot_alloc(60, 20, &s);
+	double x[] = { 0.1, 1, 10 }, y1[] = { 0, 1, 2 }, y2[] = { 2, 1, 0 };
+	vsx_plot_series(p, 3, x, y1, VSX_COL_RED, "a");
+	vsx_plot_series(p, 3, x, y2, VSX_COL_BLUE, "b");
+	vsx_plot_vline(p, 2, VSX_COL_GREEN, "f_n");
+	vsx_plot_hline(p, 1.5, VSX_COL_YELLOW, "lvl");
+	vsx_plot_vline(p, 3, VSX_COL_GREEN, NULL); /* unlabelled: no legend entry */
+	vsx_plot_mark(p, 1, 1, "*", VSX_COL_CYAN);
+	int c, r, w, h;
+	assert_int_equal(vsx_plot_area(p, &c, &r, &w, &h), 1);
+	vsx_grid g;
+	assert_int_equal(vsx_grid_alloc(&g, 60, 20), 0);
+	vsx_plot_render(p, &g, 0, 0);
+	/* the frame around the area */
+	assert_string_equal(cell(&g, c - 1, r - 1), "+");
+	assert_string_equal(cell(&g, c + w, r - 1), "+");
+	assert_string_equal(cell(&g, c - 1, r + h), "+");
+	assert_string_equal(cell(&g, c + w, r + h), "+");
+	assert_string_equal(cell(&g, c + w, r + 1), "|");
+	/* title and y label share the top row, then the frame */
+	assert_int_equal(r, 2);
+	row_text(&g, 0, buf, sizeof buf);
+	assert_true(!strncmp(buf, "|G| [dB]", 8));
+	assert_non_null(strstr(buf, "Title"));
+	/* log x: decade labels under the frame, then the x label */
+	row_text(&g, r + h + 1, buf, sizeof buf);
+	assert_non_null(strstr(buf, "0.1"));
+	assert_non_null(strstr(buf, " 1 "));
+	assert_non_null(strstr(buf, "10"));
+	assert_non_null(strstr(row_text(&g, r + h + 2, buf, sizeof buf), "f [Hz]"));
+	/* the legend: each labelled item with its glyph */
+	row_text(&g, r + h + 3, buf, sizeof buf);
+	assert_non_null(strstr(buf, "-o- a"));
+	assert_non_null(strstr(buf, "-x- b"));
+	assert_non_null(strstr(buf, "A: f_n"));
+	assert_non_null(strstr(buf, "..B lvl"));
+	assert_int_equal(r + h + 4, 20); /* nothing below */
+	/* glyphs: the vline's tag on the top frame, the hline's on the right,
+	 * the series' along their lines, the mark where it was put */
+	int col = c + (int)lround((log10(2) + 1) / 2 * (w - 1));
+	assert_string_equal(cell(&g, col, r - 1), "A");
+	assert_int_equal(g.cells[(r - 1) * 60 + col].fg, VSX_COL_GREEN);
+	int found_o = 0, found_x = 0, found_b = 0, found_mark = 0;
+	for (int i = 0; i < 60 * 20; i++) {
+		const vsx_cell *e = &g.cells[i];
+		int k = i % 60, rr = i / 60;
+		int in = k >= c && k < c + w && rr >= r && rr < r + h;
+		found_o += in && !strcmp(e->text, "o") && e->fg == VSX_COL_RED;
+		found_x += in && !strcmp(e->text, "x") && e->fg == VSX_COL_BLUE;
+		found_mark += in && !strcmp(e->text, "*") && e->fg == VSX_COL_CYAN;
+		found_b += k == c + w && !strcmp(e->text, "B");
+	}
+	assert_true(found_o >= 1 && found_x >= 1 && found_b == 1 && found_mark == 1);
+	/* y tick labels right-aligned left of the frame, with their ticks */
+	for (int rr = r; rr < r + h; rr++)
+		if (!blank(&g, c - 3, rr))
+			assert_string_equal(cell(&g, c - 1, rr), "+");
+	vsx_grid_free(&g);
+	vsx_plot_free(p);
+
+	/* monochrome: no colour anywhere */
+	s.color = 0;
+	s.mode = VSX_CANVAS_BRAILLE;
+	p = vsx_plot_alloc(60, 20, &s);
+	vsx_plot_series(p, 3, x, y1, VSX_COL_RED, "a");
+	vsx_plot_series(p, 3, x, y2, VSX_COL_BLUE, "b");
+	vsx_plot_vline(p, 2, VSX_COL_GREEN, "f_n");
+	assert_int_equal(vsx_grid_alloc(&g, 60, 20), 0);
+	vsx_plot_render(p, &g, 0, 0);
+	for (int i = 0; i < 60 * 20; i++)
+		assert_int_equal(g.cells[i].fg, 0);
+	vsx_plot_area(p, &c, &r, &w, &h);
+	/* box drawing in UTF-8 mode */
+	assert_string_equal(cell(&g, c - 1, r - 1), "\xe2\x94\x8c");
+	assert_string_equal(cell(&g, c + w, r + h), "\xe2\x94\x98");
+	row_text(&g, r + h + 3, buf, sizeof buf);
+	assert_non_null(strstr(buf, "\xe2\x94\x80o\xe2\x94\x80 a"));
+	vsx_grid_free(&g);
+	vsx_plot_free(p);
+}
+
+/* everything at once, at every small size, in both modes, placed
+ * inside a bigger grid: nothing may change outside the plot */
+static vsx_plot *busy_plot(int cols, int rows, int mode)
+{
+	vsx_plot_spec s = { "A title that is rather long", "f [Hz]", "|q_o/tau_i| [dB]", NAN, NAN,
+			    NAN, NAN, 1, 0, mode, 1 };
+	vsx_plot *p = vsx_plot_alloc(cols, rows, &s);
+	assert_non_null(p);
+	double x[40], y[40], y2[40];
+	for (int i = 0; i < 40; i++) {
+		x[i] = 0.1 * pow(1.2, i);
+		y[i] = 20 * log10(1 / fabs(1 - x[i] * x[i] + 1e-300));
+		y2[i] = i % 7 == 3 ? NAN : -y[i];
+	}
+	y[10] = INFINITY;
+	y2[20] = -INFINITY;
+	vsx_plot_series(p, 40, x, y, VSX_COL_CYAN, "q_o/tau_i");
+	vsx_plot_series(p, 40, x, y2, VSX_COL_YELLOW, "q_i/tau_i");
+	vsx_plot_vline(p, 1, VSX_COL_RED, "f_n");
+	vsx_plot_vline(p, INFINITY, VSX_COL_RED, "edge");
+	vsx_plot_hline(p, 0, VSX_COL_GREEN, "0 dB");
+	vsx_plot_mark(p, 2, 3, "\xe2\x97\x8f", VSX_COL_MAGENTA);
+	double z[12] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, NAN, 10, 11 };
+	vsx_plot_heat(p, 4, 3, z, NAN, NAN, 0);
+	return p;
+}
+
+#define SENTINEL "\xc2\xa7" /* U+00A7, which no plot draws */
+
+static void test_tiny_sizes(void **state)
+{
+	(void)state;
+	for (int mode = 0; mode < 2; mode++)
+		for (int cols = 1; cols <= 30; cols++)
+			for (int rows = 1; rows <= 12; rows++) {
+				vsx_plot *p = busy_plot(cols, rows, mode);
+				vsx_grid g;
+				assert_int_equal(vsx_grid_alloc(&g, cols + 4, rows + 4), 0);
+				for (int i = 0; i < g.cols * g.rows; i++)
+					strcpy(g.cells[i].text, SENTINEL);
+				vsx_plot_render(p, &g, 2, 2);
+				for (int rr = 0; rr < g.rows; rr++)
+					for (int k = 0; k < g.cols; k++) {
+						const char *t = cell(&g, k, rr);
+						int in = k >= 2 && k < cols + 2 && rr >= 2 &&
+							 rr < rows + 2;
+						if (!in)
+							assert_string_equal(t, SENTINEL);
+						else
+							assert_true(vsx_utf8_cols(t) <= 1 &&
+								    strcmp(t, SENTINEL));
+					}
+				/* partly off the grid, and into a smaller one */
+				vsx_plot_render(p, &g, -3, -2);
+				vsx_plot_render(p, &g, g.cols - 1, g.rows - 1);
+				vsx_grid_free(&g);
+				assert_int_equal(vsx_grid_alloc(&g, 1, 1), 0);
+				vsx_plot_render(p, &g, 0, 0);
+				vsx_grid_free(&g);
+				int c, r, w, h;
+				vsx_plot_area(p, &c, &r, &w, &h);
+				assert_true(c >= 0 && r >= 0 && w >= 1 && h >= 1);
+				assert_true(c + w <= cols && r + h <= rows);
+				vsx_plot_free(p);
+			}
+}
+
+/* far offsets and a big plot: no overflow, ticks across the whole axis */
+static void test_offsets_and_big(void **state)
+{
+	(void)state;
+	vsx_plot *p = busy_plot(40, 12, VSX_CANVAS_BRAILLE);
+	vsx_grid g;
+	assert_int_equal(vsx_grid_alloc(&g, 10, 5), 0);
+	int far[] = { INT_MIN, INT_MIN + 1, -1000000, 1000000, INT_MAX - 1, INT_MAX };
+	for (int i = 0; i < 6; i++)
+		for (int j = 0; j < 6; j++)
+			vsx_plot_render(p, &g, far[i], far[j]);
+	for (int i = 0; i < 50; i++)
+		assert_string_equal(g.cells[i].text, "");
+	vsx_grid_free(&g);
+	vsx_plot_free(p);
+
+	vsx_plot_spec s = spec(VSX_CANVAS_ASCII);
+	s.xmin = 0;
+	s.xmax = 1000;
+	p = vsx_plot_alloc(3000, 400, &s);
+	double x[2] = { 0, 1000 }, y[2] = { 0, 1 };
+	vsx_plot_series(p, 2, x, y, 0, NULL);
+	assert_int_equal(vsx_grid_alloc(&g, 3000, 400), 0);
+	vsx_plot_render(p, &g, 0, 0);
+	int c, r, w, h;
+	vsx_plot_area(p, &c, &r, &w, &h);
+	/* the last x tick label, 1000, sits under the right end */
+	char buf[4096];
+	row_text(&g, r + h + 1, buf, sizeof buf);
+	size_t len = strlen(buf);
+	assert_true(len > 4 && !strcmp(buf + len - 4, "1000"));
+	assert_true((int)len >= c + w - 3);
+	vsx_grid_free(&g);
+	vsx_plot_free(p);
+}
+
+static void test_bad_input(void **state)
+{
+	(void)state;
+	assert_null(vsx_plot_alloc(0, 10, NULL));
+	assert_null(vsx_plot_alloc(10, -1, NULL));
+	vsx_plot *p = vsx_plot_alloc(30, 10, NULL); /* defaults */
+	assert_non_null(p);
+	double x[2] = { 1, 2 };
+	vsx_plot_series(p, 2, NULL, x, 0, "no y");
+	vsx_plot_series(p, -5, x, x, 0, NULL);
+	vsx_plot_series(p, 0, NULL, NULL, 99, "empty, odd colour");
+	vsx_plot_mark(p, 1, 1, "", 0);
+	vsx_plot_mark(p, 1, 1, NULL, 0);
+	vsx_plot_mark(p, 1, 1, "\xff", 0);
+	vsx_plot_heat(p, 0, 3, x, 0, 1, 0);
+	vsx_plot_heat(p, 2, 1, x, 5, 5, 0); /* zmin == zmax */
+	vsx_plot_vline(p, NAN, 0, "nan");
+	vsx_plot_hline(p, -INFINITY, 0, NULL);
+	vsx_grid g;
+	assert_int_equal(vsx_grid_alloc(&g, 30, 10), 0);
+	vsx_plot_render(p, &g, 0, 0);
+	vsx_plot_render(p, NULL, 0, 0);
+	vsx_grid_free(&g);
+	vsx_plot_free(p);
+	/* NULL plots are ignored */
+	vsx_plot_series(NULL, 2, x, x, 0, NULL);
+	vsx_plot_vline(NULL, 1, 0, NULL);
+	vsx_plot_hline(NULL, 1, 0, NULL);
+	vsx_plot_mark(NULL, 1, 1, "o", 0);
+	vsx_plot_heat(NULL, 1, 1, x, 0, 1, 0);
+	vsx_plot_render(NULL, NULL, 0, 0);
+	vsx_plot_free(NULL);
+	double a, b, c, d;
+	vsx_plot_range(NULL, &a, &b, &c, &d);
+	assert_true(isnan(a) && isnan(d));
+	assert_int_equal(vsx_plot_area(NULL, NULL, NULL, NULL, NULL), 0);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_ticks_linear), cmocka_unit_test(test_ticks_round_out),
+		cmocka_unit_test(test_ticks_log),    cmocka_unit_test(test_autoscale),
+		cmocka_unit_test(test_inf_and_nan),  cmocka_unit_test(test_heat),
+		cmocka_unit_test(test_frame_legend), cmocka_unit_test(test_tiny_sizes),
+		cmocka_unit_test(test_offsets_and_big), cmocka_unit_test(test_bad_input),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
