@@ -26,6 +26,7 @@ void table_str(table *t, const char *s);
 void table_num(table *t, double v);
 void table_raw(table *t, const char *s, size_t n); /* pre-formatted cell */
 void table_end_row(table *t);
+void table_write(table *t, const char *s, size_t n); /* whole rows, after the buffer */
 void table_header(table *t, const char *const *names, int n);
 int table_close(table *t); /* 0 when everything was written */
 

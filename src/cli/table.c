@@ -39,6 +39,13 @@ void table_raw(table *t, const char *s, size_t n)
 	t->len += n;
 }
 
+void table_write(table *t, const char *s, size_t n)
+{
+	flush(t);
+	if (n && fwrite(s, 1, n, t->fp) != n)
+		t->failed = 1;
+}
+
 void table_str(table *t, const char *s)
 {
 	table_raw(t, s, strlen(s));

@@ -6,6 +6,8 @@
  * polynomial through 8 neighbouring samples places them, and that of P
  * gives F from the sample before. */
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "absint.h"
 
@@ -162,22 +164,57 @@ static int roots_sub(const double c[NLOC], double lo, double hi, double *out, in
 	return n;
 }
 
-/* per sample of a factor X: bit 0, X changes sign over segment i;
- * bit 1, |X| has a local minimum at i whose parabola reaches half way
- * to zero (X may touch or cross zero twice nearby) */
-static void flags_of(const double *restrict X, int m, long long *restrict f)
+/* Bit sets over the samples of a factor X, 64 per word: cross, X
+ * changes sign over segment i; dip, |X| has a local minimum at i, X has
+ * one sign around it and its parabola reaches half way to zero (X may
+ * touch or cross zero twice nearby). */
+#define WORDS(m) (((m) + 2 + 63) / 64)
+
+static void bits_of(const double *restrict X, int m, uint64_t *restrict cross,
+		    uint64_t *restrict dip)
 {
-	for (int i = 0; i <= m; i++) {
-		double a = X[i - 1], b = X[i], c = X[i + 1];
-		long long fl = signbit(b) != signbit(c);
-		double ab = fabs(b);
-		if (ab < fabs(a) && ab <= fabs(c) && !fl && signbit(a) == signbit(b)) {
-			double xa = fabs(a), xc = fabs(c), kap = xa + xc - 2 * ab;
-			if (kap > 0 && 4 * kap * ab < (xc - xa) * (xc - xa))
-				fl |= 2;
+	int nw = WORDS(m);
+	uint64_t sgn[nw], dec[nw];
+	double prev = fabs(X[-1]);
+	for (int w = 0; w < nw; w++) {
+		uint64_t sw = 0, dw = 0;
+		int end = w * 64 + 64 < m + 2 ? 64 : m + 2 - w * 64;
+		const double *x = X + w * 64;
+		for (int k = 0; k < end; k++) {
+			double ax = fabs(x[k]);
+			sw |= (uint64_t)(x[k] < 0) << k;
+			dw |= (uint64_t)(ax < prev) << k;
+			prev = ax;
 		}
-		f[i] = fl;
+		sgn[w] = sw;
+		dec[w] = dw;
 	}
+	for (int w = 0; w < nw; w++) {
+		uint64_t nexts = w + 1 < nw ? sgn[w + 1] << 63 : 0;
+		uint64_t nextd = w + 1 < nw ? dec[w + 1] << 63 : 0;
+		uint64_t prevc = w > 0 ? cross[w - 1] >> 63 : (X[-1] < 0) != (X[0] < 0);
+		cross[w] = sgn[w] ^ ((sgn[w] >> 1) | nexts);
+		uint64_t lmin = dec[w] & ~((dec[w] >> 1) | nextd);
+		dip[w] = lmin & ~cross[w] & ~((cross[w] << 1) | prevc);
+	}
+	/* bits past m belong to no segment */
+	cross[m >> 6] &= ~(~0ULL << (m & 63));
+	for (int w = (m >> 6) + 1; w < nw; w++)
+		cross[w] = 0;
+	/* the parabola test, on the few candidates */
+	for (int w = 0; w < nw; w++)
+		for (uint64_t d = dip[w]; d; d &= d - 1) {
+			int i = w * 64 + __builtin_ctzll(d);
+			double xa = fabs(X[i - 1]), xb = fabs(X[i]), xc = fabs(X[i + 1]);
+			double kap = xa + xc - 2 * xb;
+			if (i > m || !(kap > 0 && 4 * kap * xb < (xc - xa) * (xc - xa)))
+				dip[w] &= ~(1ULL << (i & 63));
+		}
+}
+
+static int bit(const uint64_t *b, int i)
+{
+	return (int)((b[i >> 6] >> (i & 63)) & 1);
 }
 
 typedef struct {
@@ -207,15 +244,15 @@ static int odd_end_root(const double *X, int i, int dir)
 }
 
 /* the roots of factor X within segment i, ascending */
-static int factor_roots(const double *X, const long long *f, int i, int m, int sym, char kind,
-			double *u)
+static int factor_roots(const double *X, const uint64_t *cross, const uint64_t *dips, int i, int m,
+			int sym, char kind, double *u)
 {
 	double c[NLOC];
-	int dip = (f[i] & 2) || (f[i + 1] & 2);
+	int dip = bit(dips, i) || bit(dips, i + 1);
 	int end = sym == SYM_QUARTER &&
 		  ((kind == 'A' && i == 0 && odd_end_root(X, 0, 1)) ||
 		   (kind == 'B' && i == m - 1 && odd_end_root(X, m, -1)));
-	if (!(f[i] & 1) && !dip && !end)
+	if (!bit(cross, i) && !dip && !end)
 		return 0;
 	local_poly(X, i, c);
 	if (dip || end)
@@ -228,30 +265,43 @@ double absint(const double *A, const double *B, const double *P, int m, int sym,
 	      const absint_F *F, long long *flags)
 {
 	double Fend = F_at(F, m), cp[NLOC];
-	long long *fa = flags, *fb = flags + m + 1;
+	int nw = WORDS(m);
+	uint64_t *ca = (uint64_t *)flags, *da = ca + nw, *cb = da + nw, *db = cb + nw;
+	uint64_t *any = db + nw;
 	runs r = { 0, 0, 0, 0 };
-	flags_of(A, m, fa);
-	flags_of(B, m, fb);
-	for (int i = 0; i < m; i++) {
-		if (!((fa[i] | fb[i]) & 1) && !((fa[i] | fa[i + 1] | fb[i] | fb[i + 1]) & 2) &&
-		    !(sym == SYM_QUARTER && (i == 0 || i == m - 1)))
-			continue;
-		double u[8];
-		int nu = factor_roots(A, fa, i, m, sym, 'A', u);
-		nu += factor_roots(B, fb, i, m, sym, 'B', u + nu);
-		if (!nu)
-			continue;
-		for (int k = 1; k < nu; k++) /* insertion sort: a few entries */
-			for (int j = k; j > 0 && u[j] < u[j - 1]; j--) {
-				double t = u[j];
-				u[j] = u[j - 1];
-				u[j - 1] = t;
-			}
-		local_poly(P, i, cp);
-		double Fi = F_at(F, i);
-		for (int k = 0; k < nu; k++)
-			crossing(&r, Fi + h * poly_int(cp, u[k]));
+	bits_of(A, m, ca, da);
+	bits_of(B, m, cb, db);
+	for (int w = 0; w < nw; w++) {
+		/* segment i may hold zeros: a factor crosses, or dips at i or i + 1 */
+		uint64_t dd = da[w] | db[w];
+		uint64_t next = w + 1 < nw ? (da[w + 1] | db[w + 1]) << 63 : 0;
+		any[w] = ca[w] | cb[w] | dd | (dd >> 1) | next;
 	}
+	if (sym == SYM_QUARTER) {
+		any[0] |= 1;
+		any[(m - 1) >> 6] |= 1ULL << ((m - 1) & 63);
+	}
+	for (int w = 0; w < nw; w++)
+		for (uint64_t bits = any[w]; bits; bits &= bits - 1) {
+			int i = w * 64 + __builtin_ctzll(bits);
+			if (i >= m)
+				break;
+			double u[8];
+			int nu = factor_roots(A, ca, da, i, m, sym, 'A', u);
+			nu += factor_roots(B, cb, db, i, m, sym, 'B', u + nu);
+			if (!nu)
+				continue;
+			for (int k = 1; k < nu; k++) /* insertion sort: a few entries */
+				for (int j = k; j > 0 && u[j] < u[j - 1]; j--) {
+					double t = u[j];
+					u[j] = u[j - 1];
+					u[j - 1] = t;
+				}
+			local_poly(P, i, cp);
+			double Fi = F_at(F, i);
+			for (int k = 0; k < nu; k++)
+				crossing(&r, Fi + h * poly_int(cp, u[k]));
+		}
 	double total;
 	if (sym == SYM_QUARTER)
 		total = r.found ? r.total + fabs(r.first) + fabs(Fend - r.prev) : fabs(Fend);

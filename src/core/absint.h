@@ -7,6 +7,7 @@
 #define ABS_NLOC 8  /* samples in a local polynomial */
 #define ABS_LOC0 3  /* of them before the segment start */
 #define ABS_PAD_AFTER (ABS_NLOC - ABS_LOC0 + 1)
+#define ABS_FLAGS(m) (5 * (((m) + 2 + 63) / 64))
 
 /* Symmetry of P over the period: SYM_HALF when A and B change sign
  * under t -> t + T/2 (P has period T/2); SYM_QUARTER when moreover A is
@@ -27,8 +28,8 @@ void absint_init(void); /* once, before any thread uses it */
  * from X[0 .. m] by the symmetry: kind 'A', 'B' or 'P'. */
 void absint_pad(double *X, int m, int sym, char kind);
 
-/* A, B, P padded; m segments of width h; flags: scratch of 2 m + 2
- * entries. Returns the integral of |P| over the whole period. */
+/* A, B, P padded; m segments of width h; flags: scratch of
+ * ABS_FLAGS(m) entries. Returns the integral of |P| over the whole period. */
 double absint(const double *A, const double *B, const double *P, int m, int sym, double h,
 	      const absint_F *F, long long *flags);
 
