@@ -82,7 +82,12 @@ static void draw_slider(app *a, int i, int row, int width)
 	snprintf(line, sizeof line, "%s%-8s %*s", sel ? "> " : "  ", s->pi->name, width - 11,
 		 val);
 	blit_text(a, row, 0, width, line, sel ? VSX_COL_YELLOW : 0, sel ? VSX_ATTR_BOLD : 0);
-	int bw = width - 4;
+	/* the bar, between the ends of the slider's range */
+	char lo[16], hi[16];
+	snprintf(lo, sizeof lo, "%4g", s->lo);
+	snprintf(hi, sizeof hi, "%-4g", s->hi);
+	int col = 2 + (int)strlen(lo) + 2;
+	int bw = width - col - 2 - (int)strlen(hi) - 1;
 	if (bw < 4)
 		return;
 	char bar[256];
@@ -90,11 +95,13 @@ static void draw_slider(app *a, int i, int row, int width)
 	for (int k = 0; k < bw; k++)
 		bar[k] = k < pos ? '=' : k == pos ? '|' : '-';
 	bar[bw] = '\0';
-	blit_text(a, row + 1, 2, 1, "[", 0, 0);
-	blit_text(a, row + 1, 3, bw, bar, sel ? VSX_COL_YELLOW : VSX_COL_BLUE, 0);
-	blit_text(a, row + 1, 3 + bw, 1, "]", 0, 0);
+	blit_text(a, row + 1, 2, (int)strlen(lo), lo, 0, VSX_ATTR_DIM);
+	blit_text(a, row + 1, col - 1, 1, "[", 0, 0);
+	blit_text(a, row + 1, col, bw, bar, sel ? VSX_COL_YELLOW : VSX_COL_BLUE, 0);
+	blit_text(a, row + 1, col + bw, 1, "]", 0, 0);
+	blit_text(a, row + 1, col + bw + 2, (int)strlen(hi), hi, 0, VSX_ATTR_DIM);
 	a->bar[i].row = row + 1;
-	a->bar[i].col = 3;
+	a->bar[i].col = col;
 	a->bar[i].width = bw;
 }
 
