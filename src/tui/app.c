@@ -41,7 +41,7 @@ static int dispatch(app *a, int ch)
 
 static int animating(const app *a)
 {
-	return a->scr == &screen_main && !a->paused && a->pane == 1;
+	return a->scr == &screen_main && !a->paused && a->modes_shown;
 }
 
 int vsx_tui_main(const char *preset)
@@ -98,15 +98,18 @@ int vsx_tui_main(const char *preset)
 	mouseinterval(0);
 	getmaxyx(stdscr, a.rows, a.cols);
 
-	int redraw = 1;
+	int redraw = 1, drawn_busy = 0;
 	while (!stop_flag) {
 		if (redraw) {
+			a.modes_shown = 0;
 			erase();
 			a.scr->draw(&a);
 			refresh();
 			redraw = 0;
 		}
-		int busy = animating(&a) || a.job.running;
+		/* a map that finishes after a frame still needs one more */
+		int busy = animating(&a) || a.job.running || drawn_busy;
+		drawn_busy = a.job.running;
 		timeout(busy ? 60 : 250);
 		int ch = getch();
 		if (ch == ERR) {

@@ -51,6 +51,7 @@ static void one_mode(app *a, vsx_grid *g, int row, int k, double f, double u)
 
 void pane_modes(app *a, vsx_grid *g)
 {
+	a->modes_shown = 1;
 	const vsx_modes *m = &a->rep.modes;
 	const char *foot = a->paused ? "animation paused (space runs it)" :
 				       "space pauses the animation";

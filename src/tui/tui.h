@@ -68,6 +68,7 @@ struct app {
 	int sel;            /* selected slider; -1: the topology row */
 	int pane;           /* 0 .. NPANES-1 */
 	int paused;
+	int modes_shown;    /* the modes pane was drawn in the last frame */
 	double anim_phase;  /* rad */
 
 	const screen *scr;
