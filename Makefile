@@ -22,7 +22,7 @@ PC_LIBS = $(shell $(PKG_CONFIG) --libs $(CORE_PKGS) 2>/dev/null)
 LDLIBS = $(PC_LIBS) -lm -pthread
 
 B = build
-CORE_SRC = $(wildcard src/core/*.c src/plot/*.c)
+CORE_SRC = $(wildcard src/core/*.c src/plot/*.c src/views/*.c)
 CLI_SRC = $(wildcard src/cli/*.c)
 TUI_SRC = $(wildcard src/tui/*.c)
 CORE_OBJ = $(CORE_SRC:%.c=$(B)/%.o)

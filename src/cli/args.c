@@ -46,6 +46,7 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 	const char *command = a->command;
 	memset(a, 0, sizeof *a);
 	a->command = command;
+	a->color = -1;
 	vsx_params_default(&a->p);
 	vsx_output_default(&a->out);
 	for (int i = 0; i < argc; i++) {
@@ -140,6 +141,39 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 				return CLI_USAGE;
 			a->outdir = v;
 			continue;
+		}
+		if (allowed & OPT_PLOT) {
+			long n;
+			if (!strcmp(arg, "--ascii")) {
+				a->ascii = 1;
+				continue;
+			}
+			if (!strcmp(arg, "--color")) {
+				a->color = 1;
+				continue;
+			}
+			if (!strcmp(arg, "--no-color")) {
+				a->color = 0;
+				continue;
+			}
+			if ((v = opt_value(argc, argv, &i, "--width")) || (v = opt_value(argc, argv, &i, "--height"))) {
+				int is_w = !strncmp(arg, "--width", 7);
+				if (vsx_parse_int(v, &n) || n < 1 || n > 2000)
+					return cli_error("%s must be a whole number from 1 to 2000, got '%s'",
+							 is_w ? "--width" : "--height", v);
+				if (is_w)
+					a->width = (int)n;
+				else
+					a->height = (int)n;
+				continue;
+			}
+			if ((v = opt_value(argc, argv, &i, "--key"))) {
+				const vsx_param_info *pi = vsx_param_find(v);
+				if (!pi || !(pi->flags & VSX_PF_MAPPABLE) || pi->name[0] != 'k')
+					return cli_error("--key must be k_s, k_pi, k_po or k_p, got '%s'", v);
+				a->key = pi;
+				continue;
+			}
 		}
 		if (arg[0] == '-' && arg[1] != '\0')
 			return cli_error("%s: unknown option '%s' (see vsx %s --help)", command, arg, command);

@@ -33,7 +33,7 @@ int table_close(table *t); /* 0 when everything was written */
 /* options a command accepts */
 enum {
 	OPT_SET = 1, OPT_FORMAT = 2, OPT_RANGE = 4, OPT_AXES = 8, OPT_OUTDIR = 16,
-	OPT_THREADS = 32, OPT_MANY = 64
+	OPT_THREADS = 32, OPT_MANY = 64, OPT_PLOT = 128
 };
 
 typedef struct {
@@ -51,6 +51,8 @@ typedef struct {
 	int have_axis[VSX_MAP_MAX_AXES];
 	const char *outdir;
 	int threads;
+	int width, height, ascii, color; /* plot; color -1: automatic */
+	const vsx_param_info *key;       /* plot --key */
 	int help;
 } cli_args;
 
@@ -70,6 +72,7 @@ int cmd_bode(int argc, char **argv);
 int cmd_laws(int argc, char **argv);
 int cmd_map(int argc, char **argv);
 int cmd_batch(int argc, char **argv);
+int cmd_plot(int argc, char **argv);
 
 /* help.c */
 void help_main(FILE *fp);

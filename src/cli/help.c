@@ -11,6 +11,8 @@ void help_main(FILE *fp)
 	      "       vsx map    [PRESET] [-s ...] --x KEY:FROM:TO:N [--y ...] [--z ...]\n"
 	      "       vsx laws   [PRESET] [-s ...] [--from HZ] [--to HZ] [--points N]\n"
 	      "       vsx batch  PRESET... [-o DIR]\n"
+	      "       vsx plot   bode|modes|power|map|laws [PRESET] [-s ...] [--width W]\n"
+	      "                  [--height H] [--ascii] [--color|--no-color] [--key K]\n"
 	      "       vsx --help | --version | COMMAND --help\n"
 	      "\n"
 	      "Dynamics of variable-stiffness actuators (SEA, PEA, SoPEA, SiPEA, SioPEA):\n"
@@ -72,6 +74,13 @@ static const struct {
 	  "Stiffness adjustment laws over a linear frequency grid (default 0.1 to 3.5 Hz,\n"
 	  "400 points). Columns: freq_hz k_s_antiresonance k_s_natural k_p_natural; nan\n"
 	  "where the topology has no such law or no positive stiffness exists.\n" },
+	{ "plot",
+	  "usage: vsx plot KIND [PRESET] [-s KEY=VALUE]... [--width W] [--height H] [--ascii]\n"
+	  "                [--color | --no-color] [--key k_s|k_pi|k_po|k_p]\n"
+	  "Prints the picture the explorer draws: KIND bode, modes, power, map or laws,\n"
+	  "sized to the terminal or W x H (default 80 x 24 when not a terminal). Braille\n"
+	  "in a UTF-8 locale, ASCII with --ascii or otherwise; colour on a terminal unless\n"
+	  "NO_COLOR is set. --key: the stiffness the power and laws pictures vary.\n" },
 	{ "batch",
 	  "usage: vsx batch PRESET... [-o DIR] [--format tsv|csv]\n"
 	  "Runs the [output] section of each preset (outputs = report, bode, map, laws;\n"

@@ -16,7 +16,7 @@ static const struct {
 	int (*run)(int argc, char **argv);
 } commands[] = {
 	{ "report", cmd_report }, { "bode", cmd_bode }, { "map", cmd_map },
-	{ "laws", cmd_laws },     { "batch", cmd_batch },
+	{ "laws", cmd_laws },     { "batch", cmd_batch }, { "plot", cmd_plot },
 };
 
 int main(int argc, char **argv)

@@ -96,6 +96,15 @@ int vsx_tui_main(const char *preset)
 	blit_init_colors(&a);
 	mousemask(BUTTON1_PRESSED | BUTTON1_RELEASED | BUTTON1_CLICKED | REPORT_MOUSE_POSITION, NULL);
 	mouseinterval(0);
+	/* xterm-like terminals report motion with a button held only in
+	 * mode 1002: that is what makes a slider draggable */
+	static const char *const drag_terms[] = { "xterm", "screen", "tmux", "rxvt", "alacritty",
+						  "foot", "kitty", NULL };
+	int drag = term_is(term, drag_terms);
+	if (drag) {
+		fputs("\033[?1002h", stdout);
+		fflush(stdout);
+	}
 	getmaxyx(stdscr, a.rows, a.cols);
 
 	int redraw = 1, drawn_busy = 0;
@@ -130,6 +139,10 @@ int vsx_tui_main(const char *preset)
 		redraw = 1;
 	}
 	mapjob_stop(&a.job);
+	if (drag) {
+		fputs("\033[?1002l", stdout);
+		fflush(stdout);
+	}
 	endwin();
 	free(a.presets);
 	return 0;

@@ -106,14 +106,9 @@ void blit_init_colors(app *a);
 void blit_grid(const app *a, const vsx_grid *g, int row0, int col0);
 void blit_text(const app *a, int row, int col, int width, const char *s, int fg, unsigned attr);
 
-/* panes.c and pane_*.c: each renders into a grid of the pane's size */
+/* panes.c: the views of src/views, each into a grid of the pane's size */
 extern const char *const pane_names[NPANES];
 void pane_draw(app *a, int which, vsx_grid *g);
-void pane_bode(app *a, vsx_grid *g);
-void pane_modes(app *a, vsx_grid *g);
-void pane_power(app *a, vsx_grid *g);
-void pane_map(app *a, vsx_grid *g);
-void pane_laws(app *a, vsx_grid *g);
 
 /* diagram.c: the topology as springs and inertias, a few rows */
 int diagram_draw(vsx_grid *g, int col, int row, vsx_topology t, int utf8);

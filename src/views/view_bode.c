@@ -1,11 +1,12 @@
-/* Pane 1: Bode magnitude and phase of q_o/tau_i and q_i/tau_i. The
+/* The Bode view: magnitude and phase of q_o/tau_i and q_i/tau_i. The
  * grid includes the pole and zero frequencies, so undamped peaks and
  * notches reach the frame. */
 #include <math.h>
 #include <stdlib.h>
 
-#include "tui.h"
+#include "vsx/views.h"
 #include "vsx/plot.h"
+#include "vsx/report.h"
 
 #define FMIN 0.1
 #define FMAX 10.0
@@ -17,7 +18,7 @@ static int cmpd(const void *x, const void *y)
 	return a < b ? -1 : a > b;
 }
 
-void pane_bode(app *a, vsx_grid *g)
+void vsx_view_bode(const vsx_view *a, vsx_grid *g)
 {
 	static double f[NMAX], mo[NMAX], po[NMAX], mi[NMAX], pi[NMAX];
 	int n = g->cols * (a->braille ? 2 : 1) - 12;
@@ -27,14 +28,14 @@ void pane_bode(app *a, vsx_grid *g)
 		n = NMAX - 4;
 	for (int i = 0; i < n; i++)
 		f[i] = vsx_logspace(FMIN, FMAX, i, n);
-	const vsx_modes *md = &a->rep.modes;
+	const vsx_modes *md = &a->r->modes;
 	double extra[3] = { md->f_n1, md->f_n2, md->f_a };
 	for (int k = 0; k < 3; k++)
 		if (isfinite(extra[k]) && extra[k] > FMIN && extra[k] < FMAX)
 			f[n++] = extra[k];
 	qsort(f, (size_t)n, sizeof f[0], cmpd);
 	vsx_bode b;
-	vsx_bode_init(&b, &a->rep.model);
+	vsx_bode_init(&b, &a->r->model);
 	for (int i = 0; i < n; i++) {
 		double row[4];
 		vsx_bode_at(&b, f[i], row);
@@ -43,7 +44,7 @@ void pane_bode(app *a, vsx_grid *g)
 		mi[i] = row[2];
 		pi[i] = row[3];
 	}
-	int possrc = a->rep.model.kind == VSX_MODEL_POS_SOURCE;
+	int possrc = a->r->model.kind == VSX_MODEL_POS_SOURCE;
 	const char *lo = possrc ? "q_o/q_i" : "q_o/tau_i";
 	int hmag = g->rows >= 16 ? g->rows * 3 / 5 : g->rows;
 	vsx_plot_spec s = { "magnitude", "f [Hz]", possrc ? "dB re rad/rad" : "dB re rad/Nm",
@@ -69,7 +70,7 @@ void pane_bode(app *a, vsx_grid *g)
 	vsx_plot_series(pm, n, f, mo, VSX_COL_CYAN, lo);
 	if (b.has_qi)
 		vsx_plot_series(pm, n, f, mi, VSX_COL_YELLOW, "q_i/tau_i");
-	vsx_plot_vline(pm, a->p.freq_hz, VSX_COL_GREEN, "f");
+	vsx_plot_vline(pm, a->p->freq_hz, VSX_COL_GREEN, "f");
 	if (isfinite(md->f_n1) && md->f_n1 > 0)
 		vsx_plot_vline(pm, md->f_n1, VSX_COL_RED, "f_n");
 	if (isfinite(md->f_n2))
@@ -89,7 +90,7 @@ void pane_bode(app *a, vsx_grid *g)
 	vsx_plot_series(pp, n, f, po, VSX_COL_CYAN, lo);
 	if (b.has_qi)
 		vsx_plot_series(pp, n, f, pi, VSX_COL_YELLOW, "q_i/tau_i");
-	vsx_plot_vline(pp, a->p.freq_hz, VSX_COL_GREEN, NULL);
+	vsx_plot_vline(pp, a->p->freq_hz, VSX_COL_GREEN, NULL);
 	vsx_plot_render(pp, g, 0, hmag);
 	vsx_plot_free(pp);
 }

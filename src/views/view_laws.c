@@ -1,27 +1,25 @@
-/* Pane 5: characteristic frequencies over the selected stiffness and
- * where they meet the trajectory frequency: the adjustment laws (Fig. 9). */
+/* The laws view: characteristic frequencies over a stiffness and where
+ * they meet the trajectory frequency: the adjustment laws (Fig. 9). */
 #include <math.h>
 #include <stdio.h>
 
-#include "tui.h"
+#include "vsx/views.h"
 #include "vsx/laws.h"
 #include "vsx/modes.h"
 #include "vsx/plot.h"
+#include "vsx/slider.h"
 
 #define NPTS 240
 
-void pane_laws(app *a, vsx_grid *g)
+void vsx_view_laws(const vsx_view *a, vsx_grid *g)
 {
 	static double k[NPTS], f1[NPTS], f2[NPTS], fa[NPTS];
-	int ks = 0;
-	if (a->sel >= 0 && a->sel < a->nsliders && a->sliders[a->sel].pi->name[0] == 'k')
-		ks = a->sel;
-	if (a->nsliders == 0)
-		return;
-	const vsx_slider *sl = &a->sliders[ks];
+	vsx_slider sl_;
+	vsx_slider_init(&sl_, a->stiffness);
+	const vsx_slider *sl = &sl_;
 	int n = g->cols * (a->braille ? 2 : 1) - 12;
 	n = n < 16 ? 16 : n > NPTS ? NPTS : n;
-	vsx_params q = a->p;
+	vsx_params q = *a->p;
 	for (int i = 0; i < n; i++) {
 		k[i] = sl->lo + (sl->hi - sl->lo) * i / (n - 1);
 		*(double *)((char *)&q + sl->pi->offset) = k[i];
@@ -43,13 +41,13 @@ void pane_laws(app *a, vsx_grid *g)
 	vsx_plot_series(p, n, k, f1, VSX_COL_CYAN, "f_n1");
 	vsx_plot_series(p, n, k, f2, VSX_COL_YELLOW, "f_n2");
 	vsx_plot_series(p, n, k, fa, VSX_COL_MAGENTA, "f_a");
-	vsx_plot_hline(p, a->p.freq_hz, VSX_COL_GREEN, "f");
-	vsx_plot_vline(p, app_get(a, ks), VSX_COL_WHITE, sl->pi->name);
+	vsx_plot_hline(p, a->p->freq_hz, VSX_COL_GREEN, "f");
+	vsx_plot_vline(p, vsx_param_get_double(a->p, sl->pi), VSX_COL_WHITE, sl->pi->name);
 	double c[3];
-	int nc = vsx_laws_candidates(&a->rep.model, sl->pi->name, a->p.freq_hz, c, 3);
+	int nc = vsx_laws_candidates(&a->r->model, sl->pi->name, a->p->freq_hz, c, 3);
 	for (int i = 0; i < nc; i++)
 		if (isfinite(c[i]))
-			vsx_plot_mark(p, c[i], a->p.freq_hz, "*", VSX_COL_RED);
+			vsx_plot_mark(p, c[i], a->p->freq_hz, "*", VSX_COL_RED);
 	vsx_plot_render(p, g, 0, 0);
 	vsx_plot_free(p);
 }

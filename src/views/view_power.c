@@ -1,30 +1,24 @@
-/* Pane 3: average power over frequency (with the direct drive) and
+/* The power view: average power over frequency (with the direct drive) and
  * over the selected stiffness at the current frequency (Fig. 6 as
  * curves). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "tui.h"
+#include "vsx/views.h"
 #include "vsx/plot.h"
 #include "vsx/power.h"
+#include "vsx/slider.h"
 
 #define NPTS 240
 
 typedef struct {
 	vsx_params p;
-	int n, which;
+	int n;
+	const void *which;
 	double f[NPTS], pf[NPTS], pdd[NPTS];
 	double k[NPTS], pk[NPTS], pdd_now;
 } cache;
-
-/* the stiffness shown: the selected slider if it is one, else the first */
-static int stiffness_slider(const app *a)
-{
-	if (a->sel >= 0 && a->sel < a->nsliders && a->sliders[a->sel].pi->name[0] == 'k')
-		return a->sel;
-	return 0;
-}
 
 static void compute(cache *c, const vsx_params *p, const vsx_param_info *ki, double klo,
 		    double khi, int n)
@@ -65,20 +59,20 @@ static void compute(cache *c, const vsx_params *p, const vsx_param_info *ki, dou
 	free(tr);
 }
 
-void pane_power(app *a, vsx_grid *g)
+void vsx_view_power(const vsx_view *a, vsx_grid *g)
 {
-	static cache c;
-	int ks = stiffness_slider(a);
-	if (a->nsliders == 0)
-		return;
-	const vsx_slider *sl = &a->sliders[ks];
+	static cache c; /* the sweeps cost a few ms: not again per frame */
+	vsx_slider sl_;
+	vsx_slider_init(&sl_, a->stiffness);
+	const vsx_slider *sl = &sl_;
+	const void *ks = a->stiffness;
 	int n = g->cols * (a->braille ? 2 : 1) - 12;
 	n = n < 16 ? 16 : n > NPTS ? NPTS : n;
-	if (memcmp(&c.p, &a->p, sizeof a->p) || c.n != n || c.which != ks) {
-		c.p = a->p;
+	if (memcmp(&c.p, a->p, sizeof *a->p) || c.n != n || c.which != ks) {
+		c.p = *a->p;
 		c.n = n;
 		c.which = ks;
-		compute(&c, &a->p, sl->pi, sl->lo, sl->hi, n);
+		compute(&c, a->p, sl->pi, sl->lo, sl->hi, n);
 	}
 	int mode = a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII;
 	int h1 = g->rows >= 14 ? g->rows / 2 : g->rows;
@@ -89,13 +83,13 @@ void pane_power(app *a, vsx_grid *g)
 		return;
 	vsx_plot_series(p1, n, c.f, c.pf, VSX_COL_CYAN, "P_avg");
 	vsx_plot_series(p1, n, c.f, c.pdd, VSX_COL_WHITE, "direct drive");
-	vsx_plot_vline(p1, a->p.freq_hz, VSX_COL_GREEN, "f");
+	vsx_plot_vline(p1, a->p->freq_hz, VSX_COL_GREEN, "f");
 	vsx_plot_render(p1, g, 0, 0);
 	vsx_plot_free(p1);
 	if (h1 == g->rows)
 		return;
 	char title[64], xl[64];
-	snprintf(title, sizeof title, "P_avg over %s at %.4g Hz", sl->pi->name, a->p.freq_hz);
+	snprintf(title, sizeof title, "P_avg over %s at %.4g Hz", sl->pi->name, a->p->freq_hz);
 	snprintf(xl, sizeof xl, "%s [%s]", sl->pi->name, sl->pi->unit);
 	vsx_plot_spec s2 = { title, xl, "W", sl->lo, sl->hi, NAN, NAN, 0, 1, mode, a->color };
 	vsx_plot *p2 = vsx_plot_alloc(g->cols, g->rows - h1, &s2);
@@ -103,7 +97,7 @@ void pane_power(app *a, vsx_grid *g)
 		return;
 	vsx_plot_series(p2, n, c.k, c.pk, VSX_COL_CYAN, "P_avg");
 	vsx_plot_hline(p2, c.pdd_now, VSX_COL_WHITE, "direct drive");
-	vsx_plot_vline(p2, app_get(a, ks), VSX_COL_GREEN, sl->pi->name);
+	vsx_plot_vline(p2, vsx_param_get_double(a->p, sl->pi), VSX_COL_GREEN, sl->pi->name);
 	vsx_plot_render(p2, g, 0, h1);
 	vsx_plot_free(p2);
 }

@@ -1,11 +1,10 @@
-/* Pane 4: the power map (Figs. 6-8) as a heat map, computed off the
- * input path, with the current point, the direct-drive contour and the
- * adjustment laws drawn over it. */
+/* The map view: the power map (Figs. 6-8) as a heat map, with the current
+ * point, the direct-drive contour and the adjustment laws drawn over it. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "tui.h"
+#include "vsx/views.h"
 #include "vsx/laws.h"
 #include "vsx/plot.h"
 
@@ -29,7 +28,7 @@ static void set(vsx_params *p, const char *key, double v)
 /* a law curve: for each value of the key that is varied along the
  * other axis, the stiffness of `key` that meets a characteristic
  * frequency */
-static void laws_overlay(app *a, vsx_plot *pl, const vsx_axis ax[2], int law_on_y)
+static void laws_overlay(const vsx_view *a, vsx_plot *pl, const vsx_axis ax[2], int law_on_y)
 {
 	enum { N = 160 };
 	double xs[2][N], ys[2][N];
@@ -37,7 +36,7 @@ static void laws_overlay(app *a, vsx_plot *pl, const vsx_axis ax[2], int law_on_
 	const char *key = ax[law_on_y ? 1 : 0].key->name;
 	for (int i = 0; i < N; i++) {
 		double t = free_ax->from + (free_ax->to - free_ax->from) * i / (N - 1);
-		vsx_params q = a->p;
+		vsx_params q = *a->p;
 		set(&q, free_ax->key->name, t);
 		vsx_model m;
 		vsx_model_from_params(&q, &m);
@@ -48,56 +47,57 @@ static void laws_overlay(app *a, vsx_plot *pl, const vsx_axis ax[2], int law_on_
 			ys[k][i] = law_on_y ? c[k] : t;
 		}
 	}
-	int n2 = a->p.topology == VSX_PEA ? 1 : 2;
+	int n2 = a->p->topology == VSX_PEA ? 1 : 2;
 	const char *names[2] = { n2 == 1 ? "law" : "antiresonance law", "natural law" };
 	int colors[2] = { VSX_COL_MAGENTA, VSX_COL_RED };
 	for (int k = 0; k < n2; k++)
 		vsx_plot_series(pl, N, xs[k], ys[k], colors[k], names[k]);
 }
 
-void pane_map(app *a, vsx_grid *g)
+void vsx_view_map_grid(const vsx_view *a, int cols, int rows, vsx_axis ax[2], vsx_params *base)
 {
 	const char *xk, *yk;
-	keys(&a->p, &xk, &yk);
-	vsx_axis ax[2];
-	int nx = g->cols - 10, ny = g->rows - 6;
-	if (nx < 4 || ny < 3) {
-		vsx_grid_text(g, 0, 0, "map: pane too small", 0, 0);
-		return;
-	}
-	if (nx > 120)
-		nx = 120;
-	if (ny > 60)
-		ny = 60;
+	keys(a->p, &xk, &yk);
+	int nx = cols - 10, ny = rows - 7;
+	nx = nx < 4 ? 4 : nx > 120 ? 120 : nx;
+	ny = ny < 3 ? 3 : ny > 60 ? 60 : ny;
 	const vsx_param_info *xi = vsx_param_find(xk), *yi = vsx_param_find(yk);
 	ax[0] = (vsx_axis){ xi, xi->lo, xi->hi, nx };
 	ax[1] = (vsx_axis){ yi, yi->lo, yi->hi, ny };
-	/* the map itself does not depend on the point shown on it */
-	vsx_params base = a->p;
-	set(&base, xk, xi->lo);
-	set(&base, yk, yi->lo);
-	int ready = mapjob_want(a, &base, ax);
-	char title[128];
-	if (a->p.topology == VSX_SIOPEA)
-		snprintf(title, sizeof title, "P_avg [W], slice at k_po = %.4g, %.4g Hz", a->p.k_po,
-			 a->p.freq_hz);
+	*base = *a->p;
+	set(base, xk, xi->lo);
+	set(base, yk, yi->lo);
+}
+
+static void title_of(const vsx_view *a, const char *xk, const char *yk, char *title, size_t len)
+{
+	if (a->p->topology == VSX_SIOPEA)
+		snprintf(title, len, "P_avg [W], slice at k_po = %.4g, %.4g Hz", a->p->k_po,
+			 a->p->freq_hz);
 	else if (!strcmp(xk, "freq_hz"))
-		snprintf(title, sizeof title, "P_avg [W] over frequency and %s", yk);
+		snprintf(title, len, "P_avg [W] over frequency and %s", yk);
 	else
-		snprintf(title, sizeof title, "P_avg [W] at %.4g Hz", a->p.freq_hz);
-	if (!ready) {
-		char s[400];
-		if (a->job.failed)
-			snprintf(s, sizeof s, "map failed: %.250s", a->job.err);
-		else
-			snprintf(s, sizeof s, "computing %s: %3.0f%%  (keys still work)", title,
-				 100 * mapjob_progress(&a->job));
-		vsx_grid_text(g, 2, g->rows / 2, s, VSX_COL_YELLOW, 0);
+		snprintf(title, len, "P_avg [W] at %.4g Hz", a->p->freq_hz);
+}
+
+void vsx_view_map(const vsx_view *a, const vsx_map *m, const char *status, vsx_grid *g)
+{
+	char title[128];
+	if (g->cols < 14 || g->rows < 10) {
+		vsx_grid_text(g, 0, 0, "map: pane too small", 0, 0);
 		return;
 	}
-	const vsx_map *m = &a->job.map;
+	if (!m) {
+		vsx_grid_text(g, 2, g->rows / 2, status ? status : "", VSX_COL_YELLOW, 0);
+		return;
+	}
+	const vsx_axis *ax = m->axis;
+	const vsx_param_info *xi = ax[0].key, *yi = ax[1].key;
+	const char *xk = xi->name, *yk = yi->name;
+	int nx = ax[0].n, ny = ax[1].n;
+	title_of(a, xk, yk, title, sizeof title);
 	/* heat rows: y index 0 at ymin; map index is x-major */
-	static double z[120 * 60], below[120 * 60];
+	double z[120 * 60], below[120 * 60];
 	double zmin = INFINITY, zmax = -INFINITY;
 	for (int j = 0; j < ny; j++)
 		for (int i = 0; i < nx; i++) {
@@ -129,12 +129,12 @@ void pane_map(app *a, vsx_grid *g)
 					      a->braille ? "\xc2\xb7" : "~", VSX_COL_WHITE);
 		}
 	laws_overlay(a, pl, ax, 1);
-	double cx = vsx_param_get_double(&a->p, xi), cy = vsx_param_get_double(&a->p, yi);
+	double cx = vsx_param_get_double(a->p, xi), cy = vsx_param_get_double(a->p, yi);
 	vsx_plot_mark(pl, cx, cy, a->braille ? "+" : "O", VSX_COL_GREEN);
 	vsx_plot_render(pl, g, 0, 0);
 	vsx_plot_free(pl);
 	char key[200];
-	snprintf(key, sizeof key, " shade: P_avg %.3g..%.3g W (log), light = low   %s P_avg = P_dd   %s now",
+	snprintf(key, sizeof key, " shade P_avg %.2g..%.2g W, log, light low  %s P_avg = P_dd  %s now",
 		 zmin, zmax, a->braille ? "\xc2\xb7" : "~", a->braille ? "+" : "O");
 	vsx_grid_text(g, 0, g->rows - 1, key, 0, VSX_ATTR_DIM);
 }

@@ -1,10 +1,10 @@
-/* Pane 2: mode shapes. For each mode the relative amplitudes of the
+/* The modes view: mode shapes. For each mode the relative amplitudes of the
  * two inertias as bars and an animation of them swinging in it. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "tui.h"
+#include "vsx/views.h"
 
 /* a bar from the centre column: right for positive, left for negative */
 static void bar(vsx_grid *g, int row, int col, int half, double v, int fg, int utf8)
@@ -24,7 +24,7 @@ static void block(vsx_grid *g, int row, int col, int half, double x, const char 
 	vsx_grid_text(g, at, row, name, fg, VSX_ATTR_BOLD);
 }
 
-static void one_mode(app *a, vsx_grid *g, int row, int k, double f, double u)
+static void one_mode(const vsx_view *a, vsx_grid *g, int row, int k, double f, double u)
 {
 	char s[200];
 	int half = (g->cols - 12) / 2;
@@ -41,7 +41,7 @@ static void one_mode(app *a, vsx_grid *g, int row, int k, double f, double u)
 	if (row + 4 >= g->rows)
 		return;
 	/* the two inertias at phase w t; the higher mode swings faster */
-	double ph = a->anim_phase * (k == 2 && f > 0 ? 2 : 1);
+	double ph = a->phase * (k == 2 && f > 0 ? 2 : 1);
 	double sw = sin(ph);
 	vsx_grid_text(g, 1, row + 3, "I_o", 0, VSX_ATTR_DIM);
 	block(g, row + 3, 10, half, sw * u / big, "[I_o]", VSX_COL_CYAN);
@@ -49,22 +49,21 @@ static void one_mode(app *a, vsx_grid *g, int row, int k, double f, double u)
 	block(g, row + 4, 10, half, sw / big, "[I_i]", VSX_COL_YELLOW);
 }
 
-void pane_modes(app *a, vsx_grid *g)
+void vsx_view_modes(const vsx_view *a, vsx_grid *g)
 {
-	a->modes_shown = 1;
-	const vsx_modes *m = &a->rep.modes;
-	const char *foot = a->paused ? "animation paused (space runs it)" :
-				       "space pauses the animation";
-	if (a->rep.model.kind != VSX_MODEL_TWO_INERTIA) {
+	const vsx_modes *m = &a->r->modes;
+	const char *foot = a->paused < 0 ? "" : a->paused ? "animation paused (space runs it)" :
+							 "space pauses the animation";
+	if (a->r->model.kind != VSX_MODEL_TWO_INERTIA) {
 		char s[160];
 		snprintf(s, sizeof s, "one natural frequency, f_n1 = %.5g Hz: %s", m->f_n1,
-			 a->rep.model.kind == VSX_MODEL_SINGLE ?
+			 a->r->model.kind == VSX_MODEL_SINGLE ?
 				 "input and output are coupled rigidly (pea)" :
 				 "the input is an ideal position source (input inertia off)");
 		vsx_grid_text(g, 1, 1, s, VSX_COL_CYAN, VSX_ATTR_BOLD);
 		int half = (g->cols - 12) / 2;
 		if (half >= 4 && g->rows > 3)
-			block(g, 3, 10, half, sin(a->anim_phase), "[I]", VSX_COL_CYAN);
+			block(g, 3, 10, half, sin(a->phase), "[I]", VSX_COL_CYAN);
 		vsx_grid_text(g, 1, g->rows - 1, foot, 0, VSX_ATTR_DIM);
 		return;
 	}

@@ -1,0 +1,37 @@
+/* The pictures of vsx: Bode, mode shapes, power, power map and laws,
+ * each rendered into a character grid. The explorer's panes and
+ * `vsx plot` are these; nothing here knows of terminals. */
+#ifndef VSX_VIEWS_H
+#define VSX_VIEWS_H
+
+#include "vsx/canvas.h"
+#include "vsx/map.h"
+#include "vsx/report.h"
+
+typedef struct {
+	const vsx_params *p;
+	const vsx_report *r;              /* vsx_report_compute(p) */
+	int braille, color;
+	const vsx_param_info *stiffness;  /* varied by the power and laws views */
+	double phase;                     /* animation phase of the modes view, rad */
+	int paused;                       /* modes view: 1 paused, 0 running, -1 still picture */
+} vsx_view;
+
+/* The stiffness a view varies by default: k_p for the pea, else k_s. */
+const vsx_param_info *vsx_view_default_stiffness(const vsx_params *p);
+
+void vsx_view_bode(const vsx_view *v, vsx_grid *g);
+void vsx_view_modes(const vsx_view *v, vsx_grid *g);
+void vsx_view_power(const vsx_view *v, vsx_grid *g);
+void vsx_view_laws(const vsx_view *v, vsx_grid *g);
+
+/* The power map for the topology (Figs. 6-8): frequency x k_s (k_p)
+ * for the sea (pea), k_s x k_po for the sopea, k_s x k_pi for the
+ * sipea and the siopea (a slice at the current k_po). Fills the axes
+ * for a grid of cols x rows cells and the parameters to compute it for
+ * (the shown point does not change the map). */
+void vsx_view_map_grid(const vsx_view *v, int cols, int rows, vsx_axis ax[2], vsx_params *base);
+/* m NULL: the status text is shown instead of the map. */
+void vsx_view_map(const vsx_view *v, const vsx_map *m, const char *status, vsx_grid *g);
+
+#endif

@@ -1,0 +1,103 @@
+/* vsx plot KIND: the explorer's pictures on standard output, for
+ * handouts, slides and scripts. */
+#include <langinfo.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "vsx/num.h"
+#include "vsx/views.h"
+
+static const char *const kinds[] = { "bode", "modes", "power", "map", "laws", NULL };
+
+static void term_size(int *w, int *h)
+{
+	struct winsize ws;
+	*w = 80;
+	*h = 24;
+	if (isatty(STDOUT_FILENO) && !ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) && ws.ws_col > 0) {
+		*w = ws.ws_col;
+		*h = ws.ws_row > 1 ? ws.ws_row - 1 : ws.ws_row;
+		return;
+	}
+	const char *c = getenv("COLUMNS"), *l = getenv("LINES");
+	long v;
+	if (c && !vsx_parse_int(c, &v) && v > 0 && v < 10000)
+		*w = (int)v;
+	if (l && !vsx_parse_int(l, &v) && v > 0 && v < 10000)
+		*h = (int)v;
+}
+
+int cmd_plot(int argc, char **argv)
+{
+	if (argc < 1 || argv[0][0] == '-') {
+		if (argc >= 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"))) {
+			help_command("plot", stdout);
+			return CLI_OK;
+		}
+		return cli_error("plot: name a picture: bode, modes, power, map or laws");
+	}
+	int kind = -1;
+	for (int k = 0; kinds[k]; k++)
+		if (!strcmp(argv[0], kinds[k]))
+			kind = k;
+	if (kind < 0)
+		return cli_error("plot: unknown picture '%s' (bode, modes, power, map, laws)", argv[0]);
+	cli_args a;
+	a.command = "plot";
+	int st = cli_parse(argc - 1, argv + 1, OPT_SET | OPT_PLOT, &a);
+	if (st)
+		return st;
+	if (a.help) {
+		help_command("plot", stdout);
+		return CLI_OK;
+	}
+	int w, h;
+	term_size(&w, &h);
+	if (a.width)
+		w = a.width;
+	if (a.height)
+		h = a.height;
+	const char *nc = getenv("NO_COLOR");
+	int color = a.color >= 0 ? a.color : isatty(STDOUT_FILENO) && !(nc && nc[0]);
+	int braille = !a.ascii && !strcmp(nl_langinfo(CODESET), "UTF-8");
+
+	vsx_report r;
+	vsx_err e;
+	if (vsx_report_compute(&a.p, &r, &e))
+		return cli_error("%s", e.msg);
+	const vsx_param_info *stiff = a.key ? a.key : vsx_view_default_stiffness(&a.p);
+	if (!vsx_param_applies(&a.p, stiff))
+		return cli_error("plot: %s has no effect on topology %s", stiff->name,
+				 vsx_topology_names[a.p.topology]);
+	vsx_view v = { &a.p, &r, braille, color, stiff, 1.5707963267948966, -1 };
+	vsx_grid g;
+	if (vsx_grid_alloc(&g, w, h))
+		return cli_error("plot: out of memory");
+	st = CLI_OK;
+	switch (kind) {
+	case 0: vsx_view_bode(&v, &g); break;
+	case 1: vsx_view_modes(&v, &g); break;
+	case 2: vsx_view_power(&v, &g); break;
+	case 3: {
+		vsx_axis ax[2];
+		vsx_params base;
+		vsx_map m;
+		vsx_view_map_grid(&v, w, h, ax, &base);
+		if (vsx_map_run(&m, &base, ax, 2, 0, NULL, NULL, &e)) {
+			st = cli_error("plot: %s", e.msg);
+			break;
+		}
+		vsx_view_map(&v, &m, NULL, &g);
+		vsx_map_free(&m);
+		break;
+	}
+	default: vsx_view_laws(&v, &g); break;
+	}
+	if (st == CLI_OK && (vsx_grid_print(&g, stdout, color) || fflush(stdout)))
+		st = (cli_error("write error on standard output"), CLI_FAIL);
+	vsx_grid_free(&g);
+	return st;
+}
