@@ -6,6 +6,7 @@
 void help_main(FILE *fp)
 {
 	fputs("usage: vsx [PRESET]                  the explorer (terminal UI)\n"
+	      "       vsx --tour                    the explorer's guided tour of the paper\n"
 	      "       vsx report [PRESET] [-s KEY=VALUE]...\n"
 	      "       vsx bode   [PRESET] [-s ...] [--from HZ] [--to HZ] [--points N]\n"
 	      "       vsx map    [PRESET] [-s ...] --x KEY:FROM:TO:N [--y ...] [--z ...]\n"

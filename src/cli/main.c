@@ -9,7 +9,7 @@
 #endif
 
 /* the explorer; a weak stub until src/tui provides it */
-int vsx_tui_main(const char *preset) __attribute__((weak));
+int vsx_tui_main(const char *preset, int tour) __attribute__((weak));
 
 static const struct {
 	const char *name;
@@ -26,6 +26,11 @@ int main(int argc, char **argv)
 		help_main(stdout);
 		return CLI_OK;
 	}
+	if (argc == 2 && !strcmp(argv[1], "--tour")) {
+		if (vsx_tui_main)
+			return vsx_tui_main(NULL, 1);
+		return cli_error("this vsx was built without the explorer");
+	}
 	if (argc >= 2 && !strcmp(argv[1], "--version")) {
 		printf("vsx %s\n", VSX_VERSION);
 		return CLI_OK;
@@ -39,7 +44,7 @@ int main(int argc, char **argv)
 	if (argc == 2 && access(argv[1], F_OK) && !strchr(argv[1], '/') && !strchr(argv[1], '.'))
 		return cli_error("'%s' is neither a command nor a preset file (see vsx --help)", argv[1]);
 	if (vsx_tui_main)
-		return vsx_tui_main(argc == 2 ? argv[1] : NULL);
+		return vsx_tui_main(argc == 2 ? argv[1] : NULL, 0);
 	if (argc == 2)
 		return cli_error("unknown command '%s' (see vsx --help)", argv[1]);
 	help_main(stderr);

@@ -10,7 +10,7 @@
 #include "tui.h"
 #include "vsx/preset.h"
 
-int vsx_tui_main(const char *preset);
+int vsx_tui_main(const char *preset, int tour);
 
 static volatile sig_atomic_t stop_flag;
 
@@ -44,7 +44,7 @@ static int animating(const app *a)
 	return a->scr == &screen_main && !a->paused && a->modes_shown;
 }
 
-int vsx_tui_main(const char *preset)
+int vsx_tui_main(const char *preset, int tour)
 {
 	vsx_params p;
 	vsx_err e;
@@ -106,19 +106,21 @@ int vsx_tui_main(const char *preset)
 		fflush(stdout);
 	}
 	getmaxyx(stdscr, a.rows, a.cols);
+	if (tour)
+		tour_go(&a, 0), app_recompute(&a);
 
-	int redraw = 1, drawn_busy = 0;
+	int redraw = 1;
 	while (!stop_flag) {
 		if (redraw) {
 			a.modes_shown = 0;
+			a.map_pending = 0;
 			erase();
 			a.scr->draw(&a);
 			refresh();
 			redraw = 0;
 		}
-		/* a map that finishes after a frame still needs one more */
-		int busy = animating(&a) || a.job.running || drawn_busy;
-		drawn_busy = a.job.running;
+		/* a frame that showed a map computing needs one more */
+		int busy = animating(&a) || a.job.running || a.map_pending;
 		timeout(busy ? 60 : 250);
 		int ch = getch();
 		if (ch == ERR) {

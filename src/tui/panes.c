@@ -24,6 +24,7 @@ static void pane_map(app *a, const vsx_view *v, vsx_grid *g)
 		return;
 	}
 	char s[400];
+	a->map_pending = !a->job.failed;
 	if (a->job.failed)
 		snprintf(s, sizeof s, "map failed: %.250s", a->job.err);
 	else

@@ -18,6 +18,8 @@ static const char *const lines[] = {
 	"  i                   input inertia on/off (off: ideal position source)",
 	"  1 2 3 4 5           pane: Bode, Modes, Power, Map, Laws",
 	"  space               pause/run the mode animation",
+	"  T                   guided tour of the paper's figures (n next, p previous,",
+	"                      T or Esc leaves); also vsx --tour",
 	"  u                   undo the last change",
 	"  s                   save the state as a preset ($XDG_CONFIG_HOME/vsx/presets)",
 	"  o                   open a preset from a list",

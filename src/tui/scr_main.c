@@ -15,6 +15,7 @@ typedef struct {
 	int pane_row, pane_col, pane_h, pane_w;
 	int npanes_x, npanes_y;
 	int readout_row, nreadout;
+	int tour_row, tour_rows;
 } layout;
 
 static void compute_layout(const app *a, layout *l)
@@ -22,10 +23,18 @@ static void compute_layout(const app *a, layout *l)
 	l->left = a->cols >= 80 && a->rows >= 24;
 	l->nreadout = a->rows >= 12 ? 2 : 1;
 	l->readout_row = a->rows - 1 - l->nreadout;
+	l->tour_rows = 0;
+	if (a->tour >= 0) {
+		int room = a->rows - 16;
+		l->tour_rows = tour_rows(a);
+		if (l->tour_rows > room)
+			l->tour_rows = room > 2 ? room : 0;
+	}
+	l->tour_row = l->readout_row - l->tour_rows;
 	l->pane_row = 2;
 	l->pane_col = l->left ? LEFT_W + 1 : 0;
 	l->pane_w = a->cols - l->pane_col;
-	l->pane_h = l->readout_row - l->pane_row;
+	l->pane_h = l->tour_row - l->pane_row;
 	l->npanes_x = l->pane_w >= 150 ? 2 : 1;
 	l->npanes_y = l->npanes_x == 2 && l->pane_h >= 44 ? 2 : 1;
 }
@@ -115,15 +124,15 @@ static void draw_left(app *a, const layout *l)
 		vsx_grid_free(&g);
 	}
 	row += 5;
-	for (int i = 0; i < a->nsliders && row + 1 < l->readout_row; i++, row += 3)
+	for (int i = 0; i < a->nsliders && row + 1 < l->tour_row; i++, row += 3)
 		draw_slider(a, i, row, LEFT_W - 1);
-	if (row < l->readout_row) {
+	if (row < l->tour_row) {
 		char sw[64];
 		snprintf(sw, sizeof sw, "  g gravity %-3s  i inertia %s", a->p.gravity ? "on" : "off",
 			 a->p.input_inertia ? "on" : "off");
 		blit_text(a, row, 0, LEFT_W - 1, sw, 0, VSX_ATTR_DIM);
 	}
-	for (int r = 1; r < l->readout_row; r++)
+	for (int r = 1; r < l->tour_row; r++)
 		blit_text(a, r, LEFT_W, 1, a->braille ? "\xe2\x94\x82" : "|", 0, VSX_ATTR_DIM);
 }
 
@@ -219,6 +228,8 @@ static void main_draw(app *a)
 		draw_left(a, &l);
 	draw_tabs(a, &l);
 	draw_panes(a, &l);
+	if (l.tour_rows)
+		tour_draw(a, l.tour_row, l.tour_rows);
 	draw_readout(a, &l);
 	draw_status(a, &l);
 }
@@ -311,9 +322,37 @@ static int mouse(app *a)
 	return TUI_NONE;
 }
 
-static int main_key(app *a, int ch)
+static int tour_key(app *a, int ch)
 {
 	switch (ch) {
+	case 'n':
+	case ' ':
+		if (a->tour + 1 < tour_steps())
+			return tour_go(a, a->tour + 1);
+		app_status(a, "end of the tour; T starts it again, Esc leaves");
+		return TUI_REDRAW;
+	case 'p':
+		return a->tour > 0 ? tour_go(a, a->tour - 1) : TUI_REDRAW;
+	case 'T':
+	case 27:
+		a->tour = -1;
+		app_status(a, "tour left; T starts it again");
+		return TUI_REDRAW;
+	default:
+		return -1; /* the usual key */
+	}
+}
+
+static int main_key(app *a, int ch)
+{
+	if (a->tour >= 0) {
+		int m = tour_key(a, ch);
+		if (m >= 0)
+			return m;
+	}
+	switch (ch) {
+	case 'T':
+		return tour_go(a, 0);
 	case 'q':
 	case 'Q':
 		return TUI_QUIT;

@@ -25,6 +25,7 @@ void app_init(app *a, const vsx_params *p)
 	memset(a, 0, sizeof *a);
 	a->p = *p;
 	a->scr = &screen_main;
+	a->tour = -1;
 	app_sliders(a);
 	mapjob_init(&a->job);
 	app_recompute(a);

@@ -69,6 +69,8 @@ struct app {
 	int pane;           /* 0 .. NPANES-1 */
 	int paused;
 	int modes_shown;    /* the modes pane was drawn in the last frame */
+	int tour;           /* step of the guided tour, -1: none */
+	int map_pending;    /* the last frame showed a map still computing */
 	double anim_phase;  /* rad */
 
 	const screen *scr;
@@ -125,6 +127,12 @@ double mapjob_progress(mapjob *j);
 void prompt_start(app *a, int kind, const char *initial);
 int prompt_key(app *a, int ch);
 void prompt_draw(app *a, int row);
+
+/* tour.c */
+int tour_steps(void);
+int tour_go(app *a, int step);          /* TUI_* mask */
+int tour_draw(app *a, int row, int rows); /* rows used */
+int tour_rows(const app *a);             /* rows the step needs */
 
 /* open.c */
 int open_scan(app *a);

@@ -1,0 +1,187 @@
+/* The guided tour: the paper's figures in order, each a preset, a pane,
+ * the slider to watch and a few sentences for a student who has read
+ * nothing. n next, p previous, T or Esc leaves. */
+#include <stdio.h>
+#include <string.h>
+
+#include "tui.h"
+#include "vsx/preset.h"
+
+#ifndef VSX_DATADIR
+#define VSX_DATADIR "/usr/local/share/vsx"
+#endif
+
+typedef struct {
+	const char *preset;  /* in presets/ */
+	const char *set;     /* extra KEY=VALUE, ";"-separated, or NULL */
+	int pane;            /* 0..4 */
+	const char *slider;  /* key of the slider to select, or NULL */
+	const char *title;
+	const char *text;
+} step;
+
+static const step steps[] = {
+	{ "fig2a-sea", NULL, 0, "k_s", "A series elastic actuator (SEA)",
+	  "A motor (inertia I_i) turns a pendulum link (I_o) through a spring k_s. The Bode "
+	  "plot shows how far the link (q_o) and the motor (q_i) swing per unit of motor torque "
+	  "at each frequency. The two peaks are the natural frequencies f_n1 and f_n2; the "
+	  "notch of q_i/tau_i is the antiresonance f_a, where the motor stands still while the "
+	  "link swings." },
+	{ "fig2a-sea", "gravity=off", 0, "k_s", "Without gravity: a rigid-body mode",
+	  "Gravity is off now (key g switches it). Nothing pulls the link back, so the first "
+	  "mode drops to 0 Hz: at low frequency motor and link turn together as one rigid body, "
+	  "and the magnitude falls by 40 dB per decade. Gravity acts like an extra spring on "
+	  "the link." },
+	{ "fig2a-sea", "input_inertia=off", 0, "k_s", "Without input inertia",
+	  "The motor is an ideal position source now (key i): its inertia is left out, as many "
+	  "designs assume. Only one natural frequency remains, and it sits exactly where the "
+	  "antiresonance was. Leaving out I_i hides the second mode." },
+	{ "fig2b-pea", NULL, 0, "k_p", "A parallel elastic actuator (PEA)",
+	  "Here the spring k_p joins the link to the frame, and motor and link are rigidly "
+	  "coupled: one inertia I_i + I_o, one natural frequency, no antiresonance. Move k_p "
+	  "with Left/Right and watch the peak follow." },
+	{ "fig3-sopea", NULL, 0, "k_po", "SoPEA: serial and output parallel springs",
+	  "A serial spring plus a spring from the link to the frame. The curves look like the "
+	  "SEA's, but the natural frequencies are pushed closer together." },
+	{ "fig4-sipea", NULL, 0, "k_pi", "SiPEA: serial and input parallel springs",
+	  "The parallel spring sits on the motor side. The frequencies are compacted even more "
+	  "than in the SoPEA, and the two natural frequencies and the antiresonance are spread "
+	  "most evenly." },
+	{ "fig5-siopea", NULL, 0, "k_po", "SioPEA: all three springs",
+	  "Serial, input and output parallel springs together. The frequencies are compacted "
+	  "further, and the antiresonance comes close to the second natural frequency." },
+	{ "fig2a-sea", NULL, 1, "k_s", "Mode shapes",
+	  "How the two inertias move at each natural frequency. In mode 1 they swing in phase "
+	  "(u1 > 0); in mode 2 in antiphase (u2 < 0). Space pauses the animation." },
+	{ "fig6a-sea", NULL, 3, "k_s", "SEA power over frequency and stiffness (Fig. 6a)",
+	  "Average motor power for a 10 deg sine, light = low. The valleys follow the adjustment "
+	  "laws drawn over the map: tune k_s so that the antiresonance or the second natural "
+	  "frequency matches the motion. Dots mark where the SEA needs as much power as a "
+	  "direct drive." },
+	{ "fig6a-sea", NULL, 2, "k_s", "Tuning the stiffness",
+	  "Power at 2.5 Hz over k_s (lower plot) has two dips: the antiresonance and the natural "
+	  "frequency laws. Press a to snap k_s to the nearest law and watch P_avg in the readout "
+	  "fall far below the direct drive's P_dd." },
+	{ "fig6b-pea", NULL, 3, "k_p", "PEA power (Fig. 6b)",
+	  "The PEA has a single valley, its natural frequency. With the heavier coupled inertia "
+	  "it needs stiffer springs: up to k_p = 750 Nm/rad it only reaches about 3 Hz." },
+	{ "fig7a-sipea", NULL, 3, "k_pi", "SiPEA power at 2.5 Hz (Fig. 7a)",
+	  "Power over k_s and k_pi. For small k_pi the valleys are the SEA's; a new low-power "
+	  "area appears for larger, balanced k_s and k_pi." },
+	{ "fig7b-sopea", NULL, 3, "k_po", "SoPEA power at 2.5 Hz (Fig. 7b)",
+	  "Power over k_s and k_po: it grows with the output parallel stiffness k_po, so this "
+	  "spring does not pay off at this frequency (only narrow valleys remain)." },
+	{ "fig8-siopea", NULL, 3, "k_po", "SioPEA power (Fig. 8)",
+	  "A slice of the three-stiffness space at the current k_po: move k_po with Left/Right "
+	  "and watch the low-power area shrink as k_po grows." },
+	{ "fig9a-sea", NULL, 4, "k_s", "Adjustment laws of the SEA (Fig. 9a)",
+	  "The characteristic frequencies over k_s; the horizontal line is the trajectory "
+	  "frequency, the stars where a frequency meets it: the stiffness a law gives. Move the "
+	  "frequency (select it with Down) and watch the stars move." },
+	{ "fig9b-pea", NULL, 4, "k_p", "The PEA's law (Fig. 9b)",
+	  "One natural frequency, k_p = (I_i + I_o) w^2 - m_o g l. It rises slowly with k_p: "
+	  "covering high frequencies takes a wide stiffness range. That is the end of the tour; "
+	  "T starts it again." },
+};
+
+#define NSTEPS ((int)(sizeof steps / sizeof steps[0]))
+
+int tour_steps(void)
+{
+	return NSTEPS;
+}
+
+static int load(app *a, const step *s)
+{
+	char path[1100];
+	vsx_params p;
+	vsx_err e;
+	vsx_params_default(&p);
+	snprintf(path, sizeof path, "presets/%s.preset", s->preset);
+	if (vsx_preset_read(path, &p, NULL, NULL, &e)) {
+		snprintf(path, sizeof path, "%s/presets/%s.preset", VSX_DATADIR, s->preset);
+		vsx_params_default(&p);
+		if (vsx_preset_read(path, &p, NULL, NULL, &e)) {
+			app_status(a, "tour: cannot read %s.preset", s->preset);
+			return -1;
+		}
+	}
+	if (s->set) {
+		char buf[200];
+		snprintf(buf, sizeof buf, "%s", s->set);
+		char *save = NULL;
+		for (char *t = strtok_r(buf, ";", &save); t; t = strtok_r(NULL, ";", &save))
+			vsx_param_assign(&p, t, NULL);
+	}
+	app_push_undo(a);
+	a->p = p;
+	app_sliders(a);
+	a->pane = s->pane;
+	a->sel = 0;
+	for (int i = 0; i < a->nsliders; i++)
+		if (s->slider && !strcmp(a->sliders[i].pi->name, s->slider))
+			a->sel = i;
+	return 0;
+}
+
+int tour_go(app *a, int k)
+{
+	if (k < 0 || k >= NSTEPS)
+		return TUI_REDRAW;
+	a->tour = k;
+	if (load(a, &steps[k])) {
+		a->tour = -1;
+		return TUI_REDRAW;
+	}
+	app_status(a, "tour %d/%d: n next, p previous, T or Esc leaves", k + 1, NSTEPS);
+	return TUI_RECOMPUTE;
+}
+
+/* the next line of t wrapped at width; returns its length */
+static int wrap(const char *t, int width)
+{
+	int n = (int)strlen(t);
+	if (n <= width)
+		return n;
+	n = width;
+	while (n > 0 && t[n] != ' ')
+		n--;
+	return n ? n : width;
+}
+
+static const char *skip(const char *t, int n)
+{
+	t += n;
+	while (*t == ' ')
+		t++;
+	return t;
+}
+
+int tour_rows(const app *a)
+{
+	int width = a->cols - 2, rows = 1;
+	if (width <= 10)
+		return 1;
+	for (const char *t = steps[a->tour].text; *t; rows++)
+		t = skip(t, wrap(t, width));
+	return rows;
+}
+
+/* the text box: title, then the sentences wrapped to the width */
+int tour_draw(app *a, int row, int rows)
+{
+	const step *s = &steps[a->tour];
+	char line[512];
+	snprintf(line, sizeof line, " Tour %d/%d: %s ", a->tour + 1, NSTEPS, s->title);
+	blit_text(a, row, 0, a->cols, line, VSX_COL_CYAN, VSX_ATTR_REVERSE | VSX_ATTR_BOLD);
+	const char *t = s->text;
+	int width = a->cols - 2, used = 1;
+	while (*t && used < rows && width > 10) {
+		int n = wrap(t, width);
+		snprintf(line, sizeof line, "%.*s", n, t);
+		blit_text(a, row + used, 1, width, line, 0, 0);
+		used++;
+		t = skip(t, n);
+	}
+	return used;
+}
