@@ -185,12 +185,12 @@ static void draw_readout(app *a, const layout *l)
 	short_val(ks_a, sizeof ks_a, r->laws.k_s_antiresonance, "");
 	short_val(ks_n, sizeof ks_n, r->laws.k_s_natural, "");
 	short_val(kp, sizeof kp, r->laws.k_p_natural, "");
-	snprintf(r1, sizeof r1, " f_n1 %s  f_n2 %s  f_a %s  u1 %s  u2 %s", f1, f2, fa, u1, u2);
+	snprintf(r1, sizeof r1, "f_n1 %s  f_n2 %s  f_a %s  u1 %s  u2 %s", f1, f2, fa, u1, u2);
 	if (a->p.topology == VSX_PEA)
-		snprintf(r2, sizeof r2, " P_avg %s  P_dd %s  P_avg/P_dd %.4g  law k_p %s Nm/rad", pa, pd,
+		snprintf(r2, sizeof r2, "P_avg %s  P_dd %s  P_avg/P_dd %.4g  law k_p %s Nm/rad", pa, pd,
 			 r->power.p_avg / r->power.p_dd, kp);
 	else
-		snprintf(r2, sizeof r2, " P_avg %s  P_dd %s  P_avg/P_dd %.4g  k_s,a %s  k_s,n %s Nm/rad",
+		snprintf(r2, sizeof r2, "P_avg %s  P_dd %s  P_avg/P_dd %.4g  k_s,a %s k_s,n %s Nm/rad",
 			 pa, pd, r->power.p_avg / r->power.p_dd, ks_a, ks_n);
 	if (l->nreadout == 2) {
 		blit_text(a, l->readout_row, 0, a->cols, r1, 0, 0);
