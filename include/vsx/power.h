@@ -55,6 +55,12 @@ double vsx_power_avg(const vsx_power *w, const vsx_power_model *m, double *scrat
 void vsx_power_eval(const vsx_power *w, const vsx_power_model *m, double *scratch,
 		    vsx_power_result *r);
 
+/* Harmonic amplitudes of q_o (deg), tau_o and tau_i (Nm) over one
+ * period, harmonics 0 (the mean) .. nh - 1; returns how many were
+ * filled (the sampling may resolve fewer). */
+int vsx_power_spectrum(const vsx_params *p, int nh, double *q_deg, double *tau_o, double *tau_i,
+		       vsx_err *e);
+
 /* Everything for one parameter set. */
 int vsx_power_compute(const vsx_params *p, vsx_power_result *r, vsx_err *e);
 

@@ -24,6 +24,8 @@ void vsx_view_bode(const vsx_view *v, vsx_grid *g);
 void vsx_view_modes(const vsx_view *v, vsx_grid *g);
 void vsx_view_power(const vsx_view *v, vsx_grid *g);
 void vsx_view_laws(const vsx_view *v, vsx_grid *g);
+/* harmonic amplitudes of q_o, tau_o and tau_i over frequency */
+void vsx_view_spectrum(const vsx_view *v, vsx_grid *g);
 
 /* The power map for the topology (Figs. 6-8): frequency x k_s (k_p)
  * for the sea (pea), k_s x k_po for the sopea, k_s x k_pi for the

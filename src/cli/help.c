@@ -12,7 +12,7 @@ void help_main(FILE *fp)
 	      "       vsx map    [PRESET] [-s ...] --x KEY:FROM:TO:N [--y ...] [--z ...]\n"
 	      "       vsx laws   [PRESET] [-s ...] [--from HZ] [--to HZ] [--points N]\n"
 	      "       vsx batch  PRESET... [-o DIR]\n"
-	      "       vsx plot   bode|modes|power|map|laws [PRESET] [-s ...] [--width W]\n"
+	      "       vsx plot   bode|modes|power|map|laws|spectrum [PRESET] [-s ...] [--width W]\n"
 	      "                  [--height H] [--ascii] [--color|--no-color] [--key K]\n"
 	      "       vsx --help | --version | COMMAND --help\n"
 	      "\n"
@@ -78,7 +78,8 @@ static const struct {
 	{ "plot",
 	  "usage: vsx plot KIND [PRESET] [-s KEY=VALUE]... [--width W] [--height H] [--ascii]\n"
 	  "                [--color | --no-color] [--key k_s|k_pi|k_po|k_p]\n"
-	  "Prints the picture the explorer draws: KIND bode, modes, power, map or laws,\n"
+	  "Prints the picture the explorer draws: KIND bode, modes, power, map, laws or\n"
+	  "spectrum (harmonics of q_o, tau_o, tau_i),\n"
 	  "sized to the terminal or W x H (default 80 x 24 when not a terminal). Braille\n"
 	  "in a UTF-8 locale, ASCII with --ascii or otherwise; colour on a terminal unless\n"
 	  "NO_COLOR is set. --key: the stiffness the power and laws pictures vary.\n" },

@@ -10,7 +10,7 @@
 #include "vsx/num.h"
 #include "vsx/views.h"
 
-static const char *const kinds[] = { "bode", "modes", "power", "map", "laws", NULL };
+static const char *const kinds[] = { "bode", "modes", "power", "map", "laws", "spectrum", NULL };
 
 static void term_size(int *w, int *h)
 {
@@ -37,14 +37,15 @@ int cmd_plot(int argc, char **argv)
 			help_command("plot", stdout);
 			return CLI_OK;
 		}
-		return cli_error("plot: name a picture: bode, modes, power, map or laws");
+		return cli_error("plot: name a picture: bode, modes, power, map, laws or spectrum");
 	}
 	int kind = -1;
 	for (int k = 0; kinds[k]; k++)
 		if (!strcmp(argv[0], kinds[k]))
 			kind = k;
 	if (kind < 0)
-		return cli_error("plot: unknown picture '%s' (bode, modes, power, map, laws)", argv[0]);
+		return cli_error("plot: unknown picture '%s' (bode, modes, power, map, laws, spectrum)",
+				 argv[0]);
 	cli_args a;
 	a.command = "plot";
 	int st = cli_parse(argc - 1, argv + 1, OPT_SET | OPT_PLOT, &a);
@@ -94,7 +95,8 @@ int cmd_plot(int argc, char **argv)
 		vsx_map_free(&m);
 		break;
 	}
-	default: vsx_view_laws(&v, &g); break;
+	case 4: vsx_view_laws(&v, &g); break;
+	default: vsx_view_spectrum(&v, &g); break;
 	}
 	if (st == CLI_OK && (vsx_grid_print(&g, stdout, color) || fflush(stdout)))
 		st = (cli_error("write error on standard output"), CLI_FAIL);

@@ -309,3 +309,45 @@ int vsx_power_compute(const vsx_params *p, vsx_power_result *r, vsx_err *e)
 	free(tr);
 	return VSX_OK;
 }
+
+static void harmonics(vsx_fft *f, const double *x, int n, int nh, double *out, double scale)
+{
+	double *in = vsx_fft_input(f);
+	memcpy(in, x, sizeof(double) * (size_t)n);
+	vsx_fft_execute(f);
+	for (int k = 0; k < nh; k++)
+		out[k] = scale * (k ? 2 : 1) * vsx_fft_harmonic(f, k);
+}
+
+int vsx_power_spectrum(const vsx_params *p, int nh, double *q_deg, double *tau_o, double *tau_i,
+		       vsx_err *e)
+{
+	vsx_traj *tr = malloc(sizeof *tr);
+	if (!tr)
+		return -vsx_err_set(e, VSX_ENOMEM, "out of memory");
+	int st = vsx_traj_init(tr, p, e);
+	vsx_power *w = st ? NULL : vsx_power_alloc(vsx_power_size(tr));
+	double *ti = w ? malloc(sizeof(double) * (size_t)w->n) : NULL;
+	if (!ti) {
+		vsx_power_free(w);
+		free(tr);
+		return st ? -st : -vsx_err_set(e, VSX_ENOMEM, "out of memory");
+	}
+	vsx_power_prepare(w, tr, p->freq_hz, p->I_o, p->gravity ? p->m_o * p->g * p->l : 0);
+	vsx_power_model m;
+	double c[4], d[2];
+	vsx_power_model_from_params(p, &m);
+	coefficients(&m, c, d);
+	for (int i = 0; i < w->n; i++)
+		ti[i] = c[0] * w->x[Q2][i] + c[1] * w->x[T2][i] + c[2] * w->x[T0][i] +
+			c[3] * w->x[Q0][i];
+	if (nh > w->n / 2)
+		nh = w->n / 2;
+	harmonics(w->fft, w->x[Q0], w->n, nh, q_deg, 180 / M_PI);
+	harmonics(w->fft, w->x[T0], w->n, nh, tau_o, 1);
+	harmonics(w->fft, ti, w->n, nh, tau_i, 1);
+	free(ti);
+	vsx_power_free(w);
+	free(tr);
+	return nh;
+}
