@@ -1,3 +1,4 @@
+#include <fftw3.h>
 #include <locale.h>
 #include <string.h>
 #include <unistd.h>
@@ -37,8 +38,13 @@ int main(int argc, char **argv)
 	}
 	if (argc >= 2)
 		for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-			if (!strcmp(argv[1], commands[i].name))
-				return commands[i].run(argc - 2, argv + 2);
+			if (!strcmp(argv[1], commands[i].name)) {
+				int st = commands[i].run(argc - 2, argv + 2);
+				/* every plan is destroyed by now; free the planner too,
+				 * so that leak checkers see a clean exit */
+				fftw_cleanup();
+				return st;
+			}
 	if (argc > 2 || (argc == 2 && argv[1][0] == '-'))
 		return cli_error("unknown command or option '%s' (see vsx --help)", argv[1]);
 	if (argc == 2 && access(argv[1], F_OK) && !strchr(argv[1], '/') && !strchr(argv[1], '.'))

@@ -28,8 +28,7 @@ static void pane_map(app *a, const vsx_view *v, vsx_grid *g)
 	if (a->job.failed)
 		snprintf(s, sizeof s, "map failed: %.250s", a->job.err);
 	else
-		snprintf(s, sizeof s, "computing the power map: %3.0f%%  (keys still work)",
-			 100 * mapjob_progress(&a->job));
+		snprintf(s, sizeof s, "computing the map %3.0f%%", 100 * mapjob_progress(&a->job));
 	vsx_view_map(v, NULL, s, g);
 }
 

@@ -3,6 +3,7 @@
 #include <curses.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "tui.h"
 #include "vsx/num.h"
@@ -11,6 +12,7 @@
 void prompt_start(app *a, int kind, const char *initial)
 {
 	a->prompt = kind;
+	a->confirm_replace = 0;
 	snprintf(a->input, sizeof a->input, "%s", initial);
 	a->input_len = (int)strlen(a->input);
 }
@@ -56,13 +58,20 @@ static int finish(app *a)
 		return TUI_REDRAW;
 	}
 	snprintf(path, sizeof path, "%s/%s.preset", dir, name);
+	if (!a->confirm_replace && access(path, F_OK) == 0) {
+		a->confirm_replace = 1;
+		a->prompt = PROMPT_SAVE;
+		app_status(a, "%s exists", name);
+		return TUI_REDRAW;
+	}
+	a->confirm_replace = 0;
 	vsx_err e;
 	char desc[200];
 	snprintf(desc, sizeof desc, "%s: saved from the vsx explorer", name);
 	if (vsx_preset_write(path, &a->p, desc, &e))
 		app_status(a, "NOT SAVED: %s", e.msg);
 	else
-		app_status(a, "saved %s (vsx report %s reads it)", path, path);
+		app_status(a, "saved %s", path);
 	return TUI_REDRAW;
 }
 
@@ -89,6 +98,7 @@ int prompt_key(app *a, int ch)
 		a->input[0] = '\0';
 		return TUI_REDRAW;
 	default:
+		a->confirm_replace = 0;
 		if (ch >= 32 && ch < 127 && a->input_len < (int)sizeof a->input - 1) {
 			a->input[a->input_len++] = (char)ch;
 			a->input[a->input_len] = '\0';
@@ -103,6 +113,8 @@ void prompt_draw(app *a, int row)
 	if (a->prompt == PROMPT_VALUE)
 		snprintf(s, sizeof s, "%s [%s] = %s_   (Enter sets, Esc cancels)",
 			 a->sliders[a->sel].pi->name, a->sliders[a->sel].pi->unit, a->input);
+	else if (a->confirm_replace)
+		snprintf(s, sizeof s, "%s.preset exists: Enter replaces it, Esc cancels", a->input);
 	else
 		snprintf(s, sizeof s, "save preset as: %s_   (Enter saves, Esc cancels)", a->input);
 	blit_text(a, row, 0, a->cols, s, VSX_COL_YELLOW, VSX_ATTR_BOLD);

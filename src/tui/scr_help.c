@@ -4,35 +4,25 @@
 #include "tui.h"
 
 static const char *const lines[] = {
-	"vsx explorer: keys",
-	"",
-	"  Up/Down, k/j        select a slider (Up from the first: the topology row)",
-	"  Left/Right, h/l     move the slider by a fine step",
-	"  Shift+Left/Right,   move by a coarse step",
-	"  H/L, PgUp/PgDn",
-	"  = or Enter          type an exact value",
-	"  Tab                 to the topology row and back (Left/Right choose)",
-	"  a                   snap the selected stiffness to the nearest adjustment law",
-	"                      (the frequency slider: to the nearest f_n1, f_n2, f_a)",
-	"  g                   gravity on/off",
-	"  i                   input inertia on/off (off: ideal position source)",
-	"  1 2 3 4 5           pane: Bode, Modes, Power, Map, Laws",
-	"  space               pause/run the mode animation",
-	"  T                   guided tour of the paper's figures (n next, p previous,",
-	"                      T or Esc leaves); also vsx --tour",
-	"  u                   undo the last change",
-	"  s                   save the state as a preset ($XDG_CONFIG_HOME/vsx/presets)",
-	"  o                   open a preset from a list",
-	"  mouse               click or drag a slider bar, click a topology",
-	"  ^L                  redraw the screen",
-	"  ?                   this help",
-	"  q                   quit",
+	"vsx explorer: keys (any key returns)",
+	"  Up/Down k/j       select a slider; above the first: the topology row",
+	"  Left/Right h/l    fine step      Shift+Left/Right H/L PgUp/PgDn  coarse step",
+	"  = or Enter        type an exact value (Esc cancels)",
+	"  Tab               topology row and back; Left/Right there choose",
+	"  a                 snap the slider to the nearest adjustment law",
+	"                    (frequency slider: to the nearest f_n1, f_n2, f_a)",
+	"  g / i             gravity / input inertia on and off",
+	"  1 2 3 4 5         pane: Bode, Modes, Power, Map, Laws",
+	"  space             pause the mode animation",
+	"  T                 guided tour (n next, p previous, T or Esc leaves)",
+	"  u                 undo the last change",
+	"  s / o             save a preset / open one from a list",
+	"  mouse             click or drag a slider bar, click a topology",
+	"  ^L                redraw          ?  this help          q  quit",
 	"",
 	"Readout: f_n1 f_n2 natural frequencies, f_a antiresonance of q_i/tau_i,",
-	"u1 u2 output amplitude of mode 1 and 2 (input = 1), P_avg mean |tau_i q_i'|,",
+	"u1 u2 output amplitude of modes 1 and 2 (input = 1), P_avg mean |tau_i q_i'|,",
 	"P_dd the direct drive's, k_s,a k_s,n the stiffness laws at the frequency.",
-	"",
-	"Any key returns.",
 };
 
 static void help_draw(app *a)
@@ -45,8 +35,6 @@ static void help_draw(app *a)
 
 static int help_key(app *a, int ch)
 {
-	if (ch == 'q')
-		return TUI_QUIT;
 	if (ch == KEY_MOUSE) {
 		MEVENT ev;
 		getmouse(&ev);

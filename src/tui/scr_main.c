@@ -7,6 +7,7 @@
 
 #include "tui.h"
 #include "vsx/laws.h"
+#include "vsx/num.h"
 
 #define LEFT_W 34
 
@@ -138,11 +139,11 @@ static void draw_left(app *a, const layout *l)
 
 static void draw_tabs(app *a, const layout *l)
 {
-	int col = l->pane_col + 1;
+	int col = l->pane_col + 1, shown = l->npanes_x * l->npanes_y;
 	for (int i = 0; i < NPANES; i++) {
 		char t[32];
 		snprintf(t, sizeof t, " %d %s ", i + 1, pane_names[i]);
-		int cur = a->pane == i;
+		int cur = (i - a->pane + NPANES) % NPANES < shown;
 		blit_text(a, 1, col, a->cols - col, t, cur ? VSX_COL_CYAN : 0,
 			  cur ? VSX_ATTR_REVERSE | VSX_ATTR_BOLD : VSX_ATTR_DIM);
 		col += (int)strlen(t) + 1;
@@ -192,6 +193,14 @@ static void draw_readout(app *a, const layout *l)
 	else
 		snprintf(r2, sizeof r2, "P_avg %s  P_dd %s  P_avg/P_dd %.4g  k_s,a %s k_s,n %s Nm/rad",
 			 pa, pd, r->power.p_avg / r->power.p_dd, ks_a, ks_n);
+	/* too wide: the unit, then the double spaces go */
+	char *nu = strstr(r2, " Nm/rad");
+	if ((int)strlen(r2) > a->cols && nu)
+		*nu = '\0';
+	for (char *d; (int)strlen(r2) > a->cols && (d = strstr(r2, "  "));)
+		memmove(d, d + 1, strlen(d));
+	for (char *d; (int)strlen(r1) > a->cols && (d = strstr(r1, "  "));)
+		memmove(d, d + 1, strlen(d));
 	if (l->nreadout == 2) {
 		blit_text(a, l->readout_row, 0, a->cols, r1, 0, 0);
 		blit_text(a, l->readout_row + 1, 0, a->cols, r2, VSX_COL_GREEN, VSX_ATTR_BOLD);
@@ -267,7 +276,11 @@ static double nearest(double v, const double *c, int n)
 
 static int snap(app *a)
 {
-	if (a->sel < 0 || !a->rep_ok)
+	if (a->sel < 0) {
+		app_status(a, "a snaps a slider: select one with Down first");
+		return TUI_REDRAW;
+	}
+	if (!a->rep_ok)
 		return TUI_NONE;
 	const vsx_param_info *pi = a->sliders[a->sel].pi;
 	double v = app_get(a, a->sel), c[3];
@@ -306,6 +319,7 @@ static int mouse(app *a)
 				app_push_undo(a);
 				a->p.topology = (vsx_topology)t;
 				app_sliders(a);
+				app_status(a, "topology %s", vsx_topology_names[t]);
 				return TUI_RECOMPUTE;
 			}
 		return TUI_NONE;
@@ -317,7 +331,10 @@ static int mouse(app *a)
 		a->sel = i;
 		double f = (double)(ev.x - a->bar[i].col) / (a->bar[i].width - 1);
 		double v = vsx_slider_at(&a->sliders[i], f);
-		return app_set(a, a->sliders[i].pi, v) == 0 ? TUI_RECOMPUTE : TUI_REDRAW;
+		if (app_set(a, a->sliders[i].pi, v))
+			return TUI_REDRAW;
+		app_status(a, "%s = %.6g %s", a->sliders[i].pi->name, v, a->sliders[i].pi->unit);
+		return TUI_RECOMPUTE;
 	}
 	return TUI_NONE;
 }
@@ -326,10 +343,9 @@ static int tour_key(app *a, int ch)
 {
 	switch (ch) {
 	case 'n':
-	case ' ':
 		if (a->tour + 1 < tour_steps())
 			return tour_go(a, a->tour + 1);
-		app_status(a, "end of the tour; T starts it again, Esc leaves");
+		app_status(a, "end of the tour: p goes back, T or Esc leaves");
 		return TUI_REDRAW;
 	case 'p':
 		return a->tour > 0 ? tour_go(a, a->tour - 1) : TUI_REDRAW;
@@ -399,8 +415,8 @@ static int main_key(app *a, int ch)
 			return TUI_REDRAW;
 		}
 		{
-			char cur[64];
-			snprintf(cur, sizeof cur, "%.17g", app_get(a, a->sel));
+			char cur[VSX_NUM_BUF];
+			vsx_fmt_double(cur, app_get(a, a->sel));
 			prompt_start(a, PROMPT_VALUE, cur);
 		}
 		return TUI_REDRAW;

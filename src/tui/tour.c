@@ -52,7 +52,7 @@ static const step steps[] = {
 	  "further, and the antiresonance comes close to the second natural frequency." },
 	{ "fig2a-sea", NULL, 1, "k_s", "Mode shapes",
 	  "How the two inertias move at each natural frequency. In mode 1 they swing in phase "
-	  "(u1 > 0); in mode 2 in antiphase (u2 < 0). Space pauses the animation." },
+	  "(u1 > 0); in mode 2 in antiphase (u2 < 0). The blocks swing as in each mode." },
 	{ "fig6a-sea", NULL, 3, "k_s", "SEA power over frequency and stiffness (Fig. 6a)",
 	  "Average motor power for a 10 deg sine, light = low. The valleys follow the adjustment "
 	  "laws drawn over the map: tune k_s so that the antiresonance or the second natural "
@@ -80,8 +80,8 @@ static const step steps[] = {
 	  "frequency (select it with Down) and watch the stars move." },
 	{ "fig9b-pea", NULL, 4, "k_p", "The PEA's law (Fig. 9b)",
 	  "One natural frequency, k_p = (I_i + I_o) w^2 - m_o g l. It rises slowly with k_p: "
-	  "covering high frequencies takes a wide stiffness range. That is the end of the tour; "
-	  "T starts it again." },
+	  "covering high frequencies takes a wide stiffness range. That is the end of the tour: "
+	  "p goes back, T or Esc leaves it." },
 };
 
 #define NSTEPS ((int)(sizeof steps / sizeof steps[0]))

@@ -76,6 +76,7 @@ struct app {
 	const screen *scr;
 	char status[256];
 	int prompt;
+	int confirm_replace; /* save: the name exists, Enter again replaces */
 	char input[128];
 	int input_len;
 

@@ -38,11 +38,14 @@ void vsx_view_laws(const vsx_view *a, vsx_grid *g)
 	vsx_plot *p = vsx_plot_alloc(g->cols, g->rows, &s);
 	if (!p)
 		return;
+	/* the pea has no f_n2 and no f_a */
 	vsx_plot_series(p, n, k, f1, VSX_COL_CYAN, "f_n1");
-	vsx_plot_series(p, n, k, f2, VSX_COL_YELLOW, "f_n2");
-	vsx_plot_series(p, n, k, fa, VSX_COL_MAGENTA, "f_a");
+	if (!isnan(f2[0]))
+		vsx_plot_series(p, n, k, f2, VSX_COL_YELLOW, "f_n2");
+	if (!isnan(fa[0]))
+		vsx_plot_series(p, n, k, fa, VSX_COL_MAGENTA, "f_a");
 	vsx_plot_hline(p, a->p->freq_hz, VSX_COL_GREEN, "f");
-	vsx_plot_vline(p, vsx_param_get_double(a->p, sl->pi), VSX_COL_WHITE, sl->pi->name);
+	vsx_plot_vline(p, vsx_param_get_double(a->p, sl->pi), VSX_COL_DEFAULT, sl->pi->name);
 	double c[3];
 	int nc = vsx_laws_candidates(&a->r->model, sl->pi->name, a->p->freq_hz, c, 3);
 	for (int i = 0; i < nc; i++)

@@ -47,8 +47,10 @@ static void laws_overlay(const vsx_view *a, vsx_plot *pl, const vsx_axis ax[2], 
 			ys[k][i] = law_on_y ? c[k] : t;
 		}
 	}
-	int n2 = a->p->topology == VSX_PEA ? 1 : 2;
-	const char *names[2] = { n2 == 1 ? "law" : "antiresonance law", "natural law" };
+	/* k_s and k_po have an antiresonance and a natural law, k_pi and k_p
+	 * a natural one (vsx_laws_candidates) */
+	int n2 = (!strcmp(key, "k_s") || !strcmp(key, "k_po")) ? 2 : 1;
+	const char *names[2] = { n2 == 1 ? "natural law" : "antiresonance law", "natural law" };
 	int colors[2] = { VSX_COL_MAGENTA, VSX_COL_RED };
 	for (int k = 0; k < n2; k++)
 		vsx_plot_series(pl, N, xs[k], ys[k], colors[k], names[k]);
@@ -126,15 +128,24 @@ void vsx_view_map(const vsx_view *a, const vsx_map *m, const char *status, vsx_g
 				   (j + 1 < ny && (int)below[(j + 1) * nx + i] != b);
 			if (edge)
 				vsx_plot_mark(pl, xi->lo + (i + 0.5) * dx, yi->lo + (j + 0.5) * dy,
-					      a->braille ? "\xc2\xb7" : "~", VSX_COL_WHITE);
+					      a->braille ? "\xc2\xb7" : "~", VSX_COL_DEFAULT);
 		}
 	laws_overlay(a, pl, ax, 1);
 	double cx = vsx_param_get_double(a->p, xi), cy = vsx_param_get_double(a->p, yi);
-	vsx_plot_mark(pl, cx, cy, a->braille ? "+" : "O", VSX_COL_GREEN);
+	vsx_plot_mark(pl, cx, cy, a->braille ? "+" : "&", VSX_COL_GREEN);
+	int off = cx < xi->lo || cx > xi->hi || cy < yi->lo || cy > yi->hi;
 	vsx_plot_render(pl, g, 0, 0);
 	vsx_plot_free(pl);
-	char key[200];
-	snprintf(key, sizeof key, " shade P_avg %.2g..%.2g W, log, light low  %s P_avg = P_dd  %s now",
-		 zmin, zmax, a->braille ? "\xc2\xb7" : "~", a->braille ? "+" : "O");
-	vsx_grid_text(g, 0, g->rows - 1, key, 0, VSX_ATTR_DIM);
+	/* the key, as long as the width allows */
+	const char *dot = a->braille ? "\xc2\xb7" : "~", *now = a->braille ? "+" : "&";
+	char key[3][200];
+	snprintf(key[0], sizeof key[0], " shade P_avg %.2g..%.2g W (log)  %s P_avg = P_dd  %s %s", zmin,
+		 zmax, dot, now, off ? "now: off the map" : "now");
+	snprintf(key[1], sizeof key[1], " %s = P_dd  %s %s  shade %.2g..%.2g W", dot, now,
+		 off ? "off map" : "now", zmin, zmax);
+	snprintf(key[2], sizeof key[2], " %s=P_dd %s%s", dot, now, off ? " off" : "");
+	int k = 0;
+	while (k < 2 && vsx_utf8_cols(key[k]) > g->cols)
+		k++;
+	vsx_grid_text(g, 0, g->rows - 1, key[k], 0, VSX_ATTR_DIM);
 }

@@ -31,7 +31,7 @@ static void one_mode(const vsx_view *a, vsx_grid *g, int row, int k, double f, d
 	if (half < 4)
 		half = 4;
 	double big = fmax(fabs(u), 1);
-	snprintf(s, sizeof s, "mode %d  f_n%d %.4g Hz  u%d = [%.4g, 1]  %s", k, k, f, k, u,
+	snprintf(s, sizeof s, "mode %d %.4g Hz u%d=[%.4g,1] %s", k, f, k, u,
 		 u > 0 ? "in phase" : "antiphase");
 	vsx_grid_text(g, 1, row, s, k == 1 ? VSX_COL_CYAN : VSX_COL_YELLOW, VSX_ATTR_BOLD);
 	vsx_grid_text(g, 1, row + 1, "output", 0, 0);
@@ -56,10 +56,9 @@ void vsx_view_modes(const vsx_view *a, vsx_grid *g)
 							 "space pauses the animation";
 	if (a->r->model.kind != VSX_MODEL_TWO_INERTIA) {
 		char s[160];
-		snprintf(s, sizeof s, "one natural frequency, f_n1 = %.5g Hz: %s", m->f_n1,
-			 a->r->model.kind == VSX_MODEL_SINGLE ?
-				 "input and output are coupled rigidly (pea)" :
-				 "the input is an ideal position source (input inertia off)");
+		snprintf(s, sizeof s, "one mode, f_n1 %.4g Hz: %s", m->f_n1,
+			 a->r->model.kind == VSX_MODEL_SINGLE ? "rigid coupling (pea)" :
+								"position source input");
 		vsx_grid_text(g, 1, 1, s, VSX_COL_CYAN, VSX_ATTR_BOLD);
 		int half = (g->cols - 12) / 2;
 		if (half >= 4 && g->rows > 3)
@@ -70,7 +69,7 @@ void vsx_view_modes(const vsx_view *a, vsx_grid *g)
 	one_mode(a, g, 1, 1, m->f_n1, m->u1);
 	if (g->rows >= 14)
 		one_mode(a, g, 7, 2, m->f_n2, m->u2);
-	else
+	else if (g->rows >= 9)
 		vsx_grid_text(g, 1, g->rows - 2, "(mode 2 needs a taller pane)", 0, VSX_ATTR_DIM);
 	vsx_grid_text(g, 1, g->rows - 1, foot, 0, VSX_ATTR_DIM);
 }

@@ -82,7 +82,7 @@ void vsx_view_power(const vsx_view *a, vsx_grid *g)
 	if (!p1)
 		return;
 	vsx_plot_series(p1, n, c.f, c.pf, VSX_COL_CYAN, "P_avg");
-	vsx_plot_series(p1, n, c.f, c.pdd, VSX_COL_WHITE, "direct drive");
+	vsx_plot_series(p1, n, c.f, c.pdd, VSX_COL_DEFAULT, "direct drive");
 	vsx_plot_vline(p1, a->p->freq_hz, VSX_COL_GREEN, "f");
 	vsx_plot_render(p1, g, 0, 0);
 	vsx_plot_free(p1);
@@ -96,7 +96,7 @@ void vsx_view_power(const vsx_view *a, vsx_grid *g)
 	if (!p2)
 		return;
 	vsx_plot_series(p2, n, c.k, c.pk, VSX_COL_CYAN, "P_avg");
-	vsx_plot_hline(p2, c.pdd_now, VSX_COL_WHITE, "direct drive");
+	vsx_plot_hline(p2, c.pdd_now, VSX_COL_DEFAULT, "direct drive");
 	vsx_plot_vline(p2, vsx_param_get_double(a->p, sl->pi), VSX_COL_GREEN, sl->pi->name);
 	vsx_plot_render(p2, g, 0, h1);
 	vsx_plot_free(p2);

@@ -19,16 +19,17 @@ void vsx_view_spectrum(const vsx_view *a, vsx_grid *g)
 		vsx_grid_text(g, 1, 1, n < 0 ? e.msg : "no spectrum", VSX_COL_RED, 0);
 		return;
 	}
-	/* harmonics 1 .. n-1, amplitudes below 1e-12 of the largest left out */
-	double top = 0;
+	/* harmonics 1 .. n-1; below 1e-10 of a series' largest is rounding */
+	double *s3[3] = { q, to, ti };
 	for (int k = 1; k < n; k++)
-		top = fmax(top, fmax(q[k], fmax(to[k], ti[k])));
-	for (int k = 1; k < n; k++) {
 		f[k] = k * a->p->freq_hz;
-		double *s[3] = { q, to, ti };
-		for (int j = 0; j < 3; j++)
-			if (!(s[j][k] > 1e-12 * top))
-				s[j][k] = NAN;
+	for (int j = 0; j < 3; j++) {
+		double top = 0;
+		for (int k = 1; k < n; k++)
+			top = fmax(top, s3[j][k]);
+		for (int k = 1; k < n; k++)
+			if (!(s3[j][k] > 1e-10 * top))
+				s3[j][k] = NAN;
 	}
 	char title[96];
 	snprintf(title, sizeof title, "harmonics at %.4g Hz", a->p->freq_hz);
@@ -40,7 +41,7 @@ void vsx_view_spectrum(const vsx_view *a, vsx_grid *g)
 	/* each line joins the harmonics present (a sine: the odd ones) */
 	double *ys[3] = { q, to, ti };
 	const char *names[3] = { "q_o [deg]", "tau_o [Nm]", "tau_i [Nm]" };
-	int colors[3] = { VSX_COL_WHITE, VSX_COL_CYAN, VSX_COL_YELLOW };
+	int colors[3] = { VSX_COL_DEFAULT, VSX_COL_CYAN, VSX_COL_YELLOW };
 	for (int j = 0; j < 3; j++) {
 		double xx[NH], yy[NH];
 		int m = 0;
