@@ -52,13 +52,37 @@ int vsx_axis_parse(const char *spec, vsx_axis *a, vsx_err *e)
 	return VSX_OK;
 }
 
+/* decimal places of x if it is a decimal of at most 12 significant
+ * digits, else -1 */
+static int decimals(double x)
+{
+	for (int d = 0; d <= 12; d++) {
+		double s = x * pow(10, d);
+		if (fabs(s) >= 1e12)
+			break;
+		if (fabs(s - round(s)) <= 1e-6)
+			return d;
+	}
+	return -1;
+}
+
 double vsx_axis_value(const vsx_axis *a, int i)
 {
 	if (a->n <= 1 || i == 0)
 		return a->from;
 	if (i == a->n - 1)
 		return a->to;
-	return a->from + (a->to - a->from) * ((double)i / (a->n - 1));
+	double step = (a->to - a->from) / (a->n - 1);
+	double v = a->from + (a->to - a->from) * i / (a->n - 1);
+	/* a grid of short decimals (0.1 to 3.5 by 0.1) gives them exactly,
+	 * not 0.8999999999999999 */
+	int d1 = decimals(a->from), d2 = decimals(step);
+	if (d1 >= 0 && d2 >= 0) {
+		double p = pow(10, d1 > d2 ? d1 : d2), r = round(v * p) / p;
+		if (fabs(r - v) <= 1e-12 * fmax(fabs(v), fabs(step)))
+			v = r;
+	}
+	return v;
 }
 
 int vsx_map_check(const vsx_params *base, const vsx_axis *axes, int naxes, vsx_err *e)
@@ -111,6 +135,7 @@ typedef struct {
 	int tax[VSX_MAP_MAX_AXES], ntax; /* trajectory axes */
 	int sax[VSX_MAP_MAX_AXES], nsax; /* stiffness axes */
 	size_t ncombo, nstiff, chunk, ntasks;
+	double *values[VSX_MAP_MAX_AXES]; /* vsx_axis_value of every index */
 	atomic_size_t next, done;
 	atomic_int cancel;
 	int n;
@@ -149,7 +174,7 @@ static void run_task(worker *wk, size_t task)
 	vsx_params p = *j->base;
 	index_of(j, j->tax, j->ntax, combo, idx);
 	for (int k = 0; k < j->ntax; k++)
-		set_value(&p, m->axis[j->tax[k]].key, vsx_axis_value(&m->axis[j->tax[k]], idx[j->tax[k]]));
+		set_value(&p, m->axis[j->tax[k]].key, j->values[j->tax[k]][idx[j->tax[k]]]);
 	if (wk->current != (long)combo) {
 		const vsx_traj *tr = j->fixed_traj;
 		if (!tr) {
@@ -164,8 +189,7 @@ static void run_task(worker *wk, size_t task)
 	for (size_t s = s0; s < s1; s++) {
 		index_of(j, j->sax, j->nsax, s, idx);
 		for (int k = 0; k < j->nsax; k++)
-			set_value(&p, m->axis[j->sax[k]].key,
-				  vsx_axis_value(&m->axis[j->sax[k]], idx[j->sax[k]]));
+			set_value(&p, m->axis[j->sax[k]].key, j->values[j->sax[k]][idx[j->sax[k]]]);
 		vsx_power_model pm;
 		vsx_power_model_from_params(&p, &pm);
 		size_t g = vsx_map_index(m, idx);
@@ -246,6 +270,14 @@ int vsx_map_run(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int na
 		st = vsx_err_set(e, VSX_ENOMEM, "out of memory for a grid of %zu points", m->npoints);
 		goto out;
 	}
+	for (int i = 0; i < naxes; i++) {
+		if (!(j.values[i] = malloc(sizeof(double) * (size_t)axes[i].n))) {
+			st = vsx_err_set(e, VSX_ENOMEM, "out of memory");
+			goto out;
+		}
+		for (int k = 0; k < axes[i].n; k++)
+			j.values[i][k] = vsx_axis_value(&axes[i], k);
+	}
 	vsx_params big = *base;
 	for (int i = 0; i < naxes; i++)
 		if (!strcmp(axes[i].key->name, "amp_deg"))
@@ -296,6 +328,8 @@ out:
 	free(wk);
 	free(tid);
 	free(shape);
+	for (int i = 0; i < naxes; i++)
+		free(j.values[i]);
 	if (st)
 		vsx_map_free(m);
 	return st;
