@@ -167,6 +167,26 @@ static void draw_panes(app *a, const layout *l)
 	}
 }
 
+/* items joined by two blanks, or one where that is too wide; the items
+ * that do not fit whole are left out, never cut */
+static void fit(char *out, size_t len, int width, char it[][64], int n)
+{
+	for (int gap = 2; gap >= 1; gap--) {
+		size_t used = 0;
+		out[0] = '\0';
+		int k;
+		for (k = 0; k < n; k++) {
+			size_t need = strlen(it[k]) + (k ? (size_t)gap : 0);
+			if (used + need > (size_t)width || used + need >= len)
+				break;
+			used += (size_t)snprintf(out + used, len - used, "%s%s", k ? (gap == 2 ? "  " : " ") : "",
+						 it[k]);
+		}
+		if (k == n)
+			return;
+	}
+}
+
 static void draw_readout(app *a, const layout *l)
 {
 	char r1[256], r2[256];
@@ -186,21 +206,24 @@ static void draw_readout(app *a, const layout *l)
 	short_val(ks_a, sizeof ks_a, r->laws.k_s_antiresonance, "");
 	short_val(ks_n, sizeof ks_n, r->laws.k_s_natural, "");
 	short_val(kp, sizeof kp, r->laws.k_p_natural, "");
-	snprintf(r1, sizeof r1, "f_n1 %s  f_n2 %s  f_a %s  u1 %s  u2 %s", f1, f2, fa, u1, u2);
-	if (a->p.topology == VSX_PEA)
-		snprintf(r2, sizeof r2, "P_avg %s  P_dd %s  P_avg/P_dd %.4g  law k_p %s Nm/rad", pa, pd,
-			 r->power.p_avg / r->power.p_dd, kp);
-	else
-		snprintf(r2, sizeof r2, "P_avg %s  P_dd %s  P_avg/P_dd %.4g  k_s,a %s k_s,n %s Nm/rad",
-			 pa, pd, r->power.p_avg / r->power.p_dd, ks_a, ks_n);
-	/* too wide: the unit, then the double spaces go */
-	char *nu = strstr(r2, " Nm/rad");
-	if ((int)strlen(r2) > a->cols && nu)
-		*nu = '\0';
-	for (char *d; (int)strlen(r2) > a->cols && (d = strstr(r2, "  "));)
-		memmove(d, d + 1, strlen(d));
-	for (char *d; (int)strlen(r1) > a->cols && (d = strstr(r1, "  "));)
-		memmove(d, d + 1, strlen(d));
+	char it[6][64];
+	snprintf(it[0], sizeof it[0], "f_n1 %s", f1);
+	snprintf(it[1], sizeof it[1], "f_n2 %s", f2);
+	snprintf(it[2], sizeof it[2], "f_a %s", fa);
+	snprintf(it[3], sizeof it[3], "u1 %s", u1);
+	snprintf(it[4], sizeof it[4], "u2 %s", u2);
+	fit(r1, sizeof r1, a->cols, it, 5);
+	snprintf(it[0], sizeof it[0], "P_avg %s", pa);
+	snprintf(it[1], sizeof it[1], "P_dd %s", pd);
+	snprintf(it[2], sizeof it[2], "P_avg/P_dd %.4g", r->power.p_avg / r->power.p_dd);
+	if (a->p.topology == VSX_PEA) {
+		snprintf(it[3], sizeof it[3], "law k_p %s Nm/rad", kp);
+		fit(r2, sizeof r2, a->cols, it, 4);
+	} else {
+		snprintf(it[3], sizeof it[3], "k_s,a %s", ks_a);
+		snprintf(it[4], sizeof it[4], "k_s,n %s Nm/rad", ks_n);
+		fit(r2, sizeof r2, a->cols, it, 5);
+	}
 	if (l->nreadout == 2) {
 		blit_text(a, l->readout_row, 0, a->cols, r1, 0, 0);
 		blit_text(a, l->readout_row + 1, 0, a->cols, r2, VSX_COL_GREEN, VSX_ATTR_BOLD);
@@ -232,6 +255,7 @@ static void main_draw(app *a)
 {
 	layout l;
 	compute_layout(a, &l);
+	memset(a->bar, 0, sizeof a->bar); /* only the bars drawn now take clicks */
 	draw_header(a);
 	if (l.left)
 		draw_left(a, &l);
