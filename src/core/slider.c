@@ -7,6 +7,8 @@ double vsx_nice_step(double x)
 	if (!(x > 0) || !isfinite(x))
 		return 1;
 	double p = pow(10, floor(log10(x)));
+	if (p > x) /* log10 rounded up just below a power of ten */
+		p /= 10;
 	double m = x / p;
 	return (m >= 5 ? 5 : m >= 2 ? 2 : 1) * p;
 }

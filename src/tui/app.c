@@ -147,5 +147,5 @@ int vsx_tui_main(const char *preset, int tour)
 	}
 	endwin();
 	free(a.presets);
-	return 0;
+	return stop_flag ? 128 + stop_flag : 0;
 }

@@ -223,6 +223,11 @@ static void draw_readout(app *a, const layout *l)
 		snprintf(it[3], sizeof it[3], "k_s,a %s", ks_a);
 		snprintf(it[4], sizeof it[4], "k_s,n %s Nm/rad", ks_n);
 		fit(r2, sizeof r2, a->cols, it, 5);
+		/* the unit goes before a law does */
+		if (!strstr(r2, "k_s,n")) {
+			snprintf(it[4], sizeof it[4], "k_s,n %s", ks_n);
+			fit(r2, sizeof r2, a->cols, it, 5);
+		}
 	}
 	if (l->nreadout == 2) {
 		blit_text(a, l->readout_row, 0, a->cols, r1, 0, 0);
@@ -280,7 +285,13 @@ static int move_slider(app *a, int dir, int coarse)
 		return TUI_RECOMPUTE;
 	}
 	const vsx_slider *s = &a->sliders[a->sel];
-	double v = vsx_slider_step(s, app_get(a, a->sel), dir, coarse);
+	double cur = app_get(a, a->sel);
+	if ((dir > 0 && cur >= s->hi) || (dir < 0 && cur <= s->lo)) {
+		app_status(a, "%s is at the %s end of its bar; = types any valid value", s->pi->name,
+			   dir > 0 ? "upper" : "lower");
+		return TUI_REDRAW;
+	}
+	double v = vsx_slider_step(s, cur, dir, coarse);
 	if (app_set(a, s->pi, v) == 0) {
 		app_status(a, "%s %s", s->pi->name, dir > 0 ? "up" : "down");
 		return TUI_RECOMPUTE;

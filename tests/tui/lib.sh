@@ -1,0 +1,456 @@
+# Shared helpers of the explorer tests; sourced by tests/tui/*.sh as
+#     . tests/tui/lib.sh
+# Each test script gets the vsx binary as $1 and runs from the repo root.
+# It prints one FAIL line per failed check (with the screen it saw,
+# indented, below it) and exits non-zero on failure.
+#
+# The explorer runs in a private tmux server (socket vsx-test-PID, killed
+# on exit, never any other server), one detached session per case, with
+# the environment cleared: PATH, HOME and XDG_CONFIG_HOME (both in a
+# temporary folder) and what the case sets (LANG, TERM). Screens are read
+# with capture-pane and polled until the expected text appears.
+# Run by itself, this file tests its own helpers.
+
+VSX=${1:-}
+if [ -z "$VSX" ]; then
+	echo "usage: sh $0 VSX_BINARY" >&2
+	exit 2
+fi
+case $VSX in
+/*) ;;
+*) VSX=$(pwd)/$VSX ;;
+esac
+if [ ! -x "$VSX" ]; then
+	echo "$0: no executable vsx at $VSX" >&2
+	exit 2
+fi
+if ! command -v tmux >/dev/null 2>&1; then
+	echo "FAIL: tmux is not installed (scripts/deps.sh test installs it)"
+	exit 1
+fi
+ROOT=$(pwd)
+T=$(mktemp -d "${TMPDIR:-/tmp}/vsx-tui.XXXXXX") || exit 2
+SOCK=vsx-test-$$
+unset TMUX TMUX_PANE
+HOME=$T/home
+XDG_CONFIG_HOME=$T/config
+export HOME XDG_CONFIG_HOME
+mkdir -p "$HOME" "$XDG_CONFIG_HOME"
+NCHECK=0
+NFAIL=0
+# seconds a wait gives the screen before it fails (more for slow builds)
+POLL_ALL=${VSX_TUI_POLL:-5}
+POLL=$POLL_ALL
+
+cat >"$T/tmux.conf" <<'EOF'
+set -s exit-empty off
+set -s escape-time 0
+set -g status off
+set -g default-shell /bin/sh
+set -g remain-on-exit off
+set -g history-limit 100
+EOF
+
+# tm ARGS...: tmux on this script's own server
+tm() {
+	tmux -L "$SOCK" -f "$T/tmux.conf" "$@"
+}
+
+SOCK_PATH=
+cleanup() {
+	tmux -L "$SOCK" kill-server >/dev/null 2>&1
+	# the server leaves its socket file behind
+	case $SOCK_PATH in
+	*/"$SOCK") rm -f "$SOCK_PATH" ;;
+	esac
+	rm -rf "$T"
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM HUP
+if ! tm start-server; then
+	echo "FAIL: cannot start a tmux server"
+	exit 1
+fi
+SOCK_PATH=$(tm display-message -p '#{socket_path}' 2>/dev/null)
+
+fail() {
+	NFAIL=$((NFAIL + 1))
+	echo "FAIL: $*"
+}
+
+# finish: last line of every script
+finish() {
+	echo "$(basename "$0" .sh): $NCHECK checks, $NFAIL failed"
+	[ "$NFAIL" -eq 0 ]
+	exit $?
+}
+
+# dump: the last screen read, indented
+dump() {
+	sed -e 's/[[:space:]]*$//' -e 's/^/    | /' "$T/screen"
+}
+
+# --- sessions ---------------------------------------------------------------
+
+# start_sh NAME WxH CODE: runs the shell code CODE in a new session NAME
+# of that size, in the repo root, with a cleared environment (PATH, HOME,
+# XDG_CONFIG_HOME, and VSX_BIN, the binary); "$0.exit" names a file for
+# an exit status. The session ends when CODE does.
+start_sh() {
+	printf '%s\n' "$3" >"$T/$1"
+	rm -f "$T/$1.exit"
+	tm new-session -d -s "$1" -x "${2%x*}" -y "${2#*x}" -c "$ROOT" \
+		env -i PATH="$PATH" HOME="$HOME" XDG_CONFIG_HOME="$XDG_CONFIG_HOME" \
+		VSX_BIN="$VSX" sh "$T/$1"
+}
+
+# start NAME WxH LANG TERM [ARGS...]: the explorer, vsx ARGS, in a new
+# session; TERM - leaves TERM unset; $PRE (shell code) runs first. The
+# exit status goes to $T/NAME.exit as EXIT=N.
+start() {
+	s_name=$1
+	s_size=$2
+	s_code="LANG='$3'; export LANG"
+	if [ "$4" = - ]; then
+		s_code="$s_code; unset TERM"
+	else
+		s_code="$s_code; TERM='$4'; export TERM"
+	fi
+	shift 4
+	s_code="$s_code
+${PRE:-:}
+\"\$VSX_BIN\""
+	for s_a; do
+		s_code="$s_code '$s_a'"
+	done
+	s_code="$s_code
+echo \"EXIT=\$?\" >\"\$0.exit\""
+	start_sh "$s_name" "$s_size" "$s_code"
+}
+
+# start_shell NAME WxH: an interactive sh (prompt 'vsx-test$ ') in a new
+# session, UTF-8, TERM=xterm-256color; waits for the prompt
+start_shell() {
+	tm new-session -d -s "$1" -x "${2%x*}" -y "${2#*x}" -c "$ROOT" \
+		env -i PATH="$PATH" HOME="$HOME" XDG_CONFIG_HOME="$XDG_CONFIG_HOME" \
+		VSX_BIN="$VSX" LANG=C.UTF-8 TERM=xterm-256color 'PS1=vsx-test$ ' sh -i
+	wait_for "$1" 'vsx-test$'
+}
+
+# keys NAME KEY...: tmux key names (Right, PPage, BSpace, C-u, ...)
+keys() {
+	k_name=$1
+	shift
+	tm send-keys -t "=$k_name:" "$@"
+}
+
+# text NAME STRING: types STRING literally
+text() {
+	tm send-keys -t "=$1:" -l -- "$2"
+}
+
+# mouse NAME B X Y M|m: an SGR (1006) mouse report, as xterm and tmux send
+# them: button code B (0 the left button, 32 motion with it held) at
+# column X, row Y (0-based); M press or motion, m release
+mouse() {
+	text "$1" "$(printf '\033[<%d;%d;%d%s' "$2" $(($3 + 1)) $(($4 + 1)) "$5")"
+}
+
+# resize NAME WxH
+resize() {
+	tm resize-window -t "=$1:" -x "${2%x*}" -y "${2#*x}"
+}
+
+# alive NAME: the session (and so the program in it) still runs
+alive() {
+	tm has-session -t "=$1" 2>/dev/null
+}
+
+# stop NAME: ends a session that a case leaves running
+stop() {
+	tm kill-session -t "=$1" 2>/dev/null
+	:
+}
+
+# --- reading the screen -----------------------------------------------------
+
+# screen NAME: the pane's text into $T/screen; fails when the session is gone
+screen() {
+	tm capture-pane -p -t "=$1:" >"$T/screen.new" 2>/dev/null &&
+		mv "$T/screen.new" "$T/screen"
+}
+
+# poll NAME SECONDS COMMAND...: reads the screen until COMMAND succeeds
+# (a read and a pause take about 0.1 s)
+poll() {
+	p_name=$1
+	p_n=$(($2 * 10))
+	shift 2
+	while :; do
+		if screen "$p_name" && "$@"; then
+			return 0
+		fi
+		p_n=$((p_n - 1))
+		[ "$p_n" -gt 0 ] || return 1
+		sleep 0.05
+	done
+}
+
+has() { grep -qF -- "$1" "$T/screen"; }
+has_re() { grep -qE -- "$1" "$T/screen"; }
+lacks() { ! grep -qF -- "$1" "$T/screen"; }
+
+# wait_for NAME STRING [SECONDS]: until the screen contains STRING (fixed)
+wait_for() {
+	poll "$1" "${3:-$POLL}" has "$2"
+}
+
+# see NAME DESC STRING [SECONDS]: a check that the screen shows STRING
+see() {
+	NCHECK=$((NCHECK + 1))
+	poll "$1" "${4:-$POLL}" has "$3" && return 0
+	fail "$2: the screen does not show '$3'"
+	dump
+	return 1
+}
+
+# see_re NAME DESC ERE [SECONDS]: a check that a line matches ERE
+see_re() {
+	NCHECK=$((NCHECK + 1))
+	poll "$1" "${4:-$POLL}" has_re "$3" && return 0
+	fail "$2: no line of the screen matches /$3/"
+	dump
+	return 1
+}
+
+# unseen NAME DESC STRING [SECONDS]: a check that STRING is (or soon is) gone
+unseen() {
+	NCHECK=$((NCHECK + 1))
+	poll "$1" "${4:-$POLL}" lacks "$3" && return 0
+	fail "$2: the screen still shows '$3'"
+	dump
+	return 1
+}
+
+# line_re LINE ERE: whether screen line LINE (1 = top, -1 = bottom) matches
+line_re() {
+	if [ "$1" -lt 0 ]; then
+		l_text=$(tail -n "$((-$1))" "$T/screen" | head -n 1)
+	else
+		l_text=$(sed -n "$1p" "$T/screen")
+	fi
+	printf '%s\n' "$l_text" | grep -qE -- "$2"
+}
+
+# no_slider NAME DESC KEY: the slider panel has no KEY slider
+no_slider() {
+	NCHECK=$((NCHECK + 1))
+	poll "$1" "$POLL" sh -c '! grep -qE "^(> |  )$0 +[-0-9]" "$1"' "$3" "$T/screen" && return 0
+	fail "$2: the slider panel shows $3"
+	dump
+	return 1
+}
+
+# sync NAME: waits until the keys sent so far are handled (on the main
+# screen with pane 1 shown): switches to pane 5 and back
+sync_main() {
+	keys "$1" 5
+	wait_for "$1" "characteristic frequencies"
+	keys "$1" 1
+	poll "$1" "$POLL" lacks "characteristic frequencies"
+}
+
+# status_is NAME DESC ERE: the status line (the bottom row) matches ERE
+status_is() {
+	NCHECK=$((NCHECK + 1))
+	poll "$1" "$POLL" line_re -1 "$3" && return 0
+	fail "$2: the status line is '$(tail -n 1 "$T/screen" | sed 's/[[:space:]]*$//')', want /$3/"
+	dump
+	return 1
+}
+
+# slider_is NAME DESC KEY VALUE: the slider panel shows KEY at VALUE (with
+# its unit, as shown: '55 Nm/rad')
+slider_is() {
+	see_re "$1" "$2" "^(> |  )$3 +$4 "
+}
+
+# settled NAME: two reads of the screen 0.3 s apart are the same
+settled() {
+	screen "$1" && cp "$T/screen" "$T/screen.a" && sleep 0.3 && screen "$1" &&
+		cmp -s "$T/screen.a" "$T/screen"
+}
+
+# exited NAME DESC STATUS [SECONDS]: the session's explorer ended with STATUS
+exited() {
+	NCHECK=$((NCHECK + 1))
+	e_n=$((${4:-$POLL} * 15))
+	while [ ! -s "$T/$1.exit" ] && [ "$e_n" -gt 0 ]; do
+		sleep 0.05
+		e_n=$((e_n - 1))
+	done
+	e_got=$(cat "$T/$1.exit" 2>/dev/null)
+	[ "$e_got" = "EXIT=$3" ] && return 0
+	if [ -z "$e_got" ]; then
+		fail "$2: the explorer has not exited after ${4:-$POLL} s (want status $3)"
+		screen "$1" && dump
+	else
+		fail "$2: $e_got, want EXIT=$3"
+	fi
+	return 1
+}
+
+# --- the readout against vsx report -----------------------------------------
+
+# The two readout lines, 'f_n1 V Hz  f_n2 V Hz  f_a V Hz  u1 V  u2 V' and
+# 'P_avg V W  P_dd V W  P_avg/P_dd V  k_s,a V k_s,n V Nm/rad' (pea: 'law
+# k_p V Nm/rad'; spaces may vary), against a report (file 1): each value agrees with the
+# report's to half a unit of its last printed digit (%.4g; P_avg and P_dd
+# %.5g), NaN shows as '-'. Prints what differs, exits 1 then. With -v
+# partial=1 (a narrow terminal) the values shown must agree and no line
+# may end in a cut-off name, but values may be missing.
+cat >"$T/readout.awk" <<'EOF'
+BEGIN {
+	n = split("f_n1 f_n1_hz 4 f_n2 f_n2_hz 4 f_a f_a_hz 4 u1 u1 4 u2 u2 4 " \
+		  "P_avg p_avg_w 5 P_dd p_dd_w 5 P_avg/P_dd ratio 4 " \
+		  "k_s,a k_s_antiresonance 4 k_s,n k_s_natural 4 k_p k_p_natural 4", a, " ")
+	for (i = 1; i + 2 <= n; i += 3) {
+		KEY[a[i]] = a[i + 1]
+		SIG[a[i]] = a[i + 2]
+	}
+}
+function abs(x) { return x < 0 ? -x : x }
+function isnan(s) { return s == "nan" || s == "-nan" }
+function want(k) {
+	if (KEY[k] != "ratio")
+		return R[KEY[k]]
+	if (isnan(R["p_avg_w"]) || isnan(R["p_dd_w"]) || R["p_dd_w"] == 0)
+		return "nan"
+	return R["p_avg_w"] / R["p_dd_w"]
+}
+function bad(k, g, w) {
+	nbad++
+	printf "%s shows '%s', report gives %s\n", k, g, w
+}
+function check(k, g,   w, m, e) {
+	w = want(k)
+	if (w == "") { bad(k, g, "no " KEY[k]); return }
+	if (isnan(w)) {
+		if (g != "-")
+			bad(k, g, "nan (shown as -)")
+		return
+	}
+	if (g !~ /^-?[0-9]+(\.[0-9]+)?(e[-+][0-9]+)?$/) { bad(k, g, w); return }
+	m = abs(w + 0)
+	e = m > 0 ? 10 ^ (int(log(m) / log(10) + 1000) - 1000 - SIG[k] + 1) : 1e-300
+	if (abs(g - w) > 0.5 * e * 1.01)
+		bad(k, g, w)
+}
+function scan(   i) {
+	for (i = 1; i < NF; i++)
+		if (($i in KEY) && !($i in SEEN)) {
+			SEEN[$i] = 1
+			check($i, $(i + 1))
+		}
+	# a line cut at the right edge: its last word is a name without its
+	# value or a piece of one
+	if (partial && $NF !~ /^(Hz|W|Nm\/rad|-|-?[0-9]+(\.[0-9]+)?(e[-+][0-9]+)?)$/) {
+		nbad++
+		printf "the line ends in '%s', a cut-off name\n", $NF
+	}
+}
+FNR == NR { split($0, kv, "\t"); R[kv[1]] = kv[2]; next }
+/^ *f_n1 / { l1++; scan() }
+/^ *P_avg [^ ]+ W +P_dd / { l2++; scan() }
+END {
+	if (partial)
+		exit nbad > 0 || l1 + l2 == 0
+	if (l1 != 1 || l2 != 1) {
+		printf "readout lines not found once each (f_n1 line %d, P_avg line %d)\n", l1, l2
+		exit 1
+	}
+	split("f_n1 f_n2 f_a u1 u2 P_avg P_dd P_avg/P_dd", req, " ")
+	for (i = 1; i in req; i++)
+		if (!(req[i] in SEEN)) bad(req[i], "(missing)", want(req[i]))
+	if (!("k_p" in SEEN) && !(("k_s,a" in SEEN) && ("k_s,n" in SEEN)))
+		bad("law stiffnesses", "(missing)", "k_s,a and k_s,n, or law k_p")
+	exit nbad > 0
+}
+EOF
+
+readout_ok() {
+	awk -v partial="${PARTIAL:-0}" -f "$T/readout.awk" "$T/report" "$T/screen" \
+		>"$T/readout.diff" 2>&1
+}
+
+# readout_is NAME DESC [REPORT ARGS...]: the readout shows the values of
+# vsx report REPORT ARGS (a preset, -s KEY=VALUE...); polls, the screen
+# may lag the key that changed them
+readout_is() {
+	r_name=$1
+	r_desc=$2
+	shift 2
+	NCHECK=$((NCHECK + 1))
+	if ! "$VSX" report "$@" >"$T/report" 2>"$T/report.err"; then
+		fail "$r_desc: vsx report $* failed: $(head -c 200 "$T/report.err")"
+		return 1
+	fi
+	poll "$r_name" "$POLL" readout_ok && return 0
+	fail "$r_desc: the readout${PARTIAL:+ (as far as shown)} differs from vsx report $*: $(tr '\n' ';' <"$T/readout.diff")"
+	dump
+	return 1
+}
+
+# report_val KEY [FILE]: a value of the last vsx report
+report_val() {
+	awk -F '	' -v k="$1" '$1 == k { print $2 }' "${2:-$T/report}"
+}
+
+# --- run directly: the helpers' own test ------------------------------------
+case $0 in
+*/lib.sh | lib.sh)
+	# expect_fails N DESC COMMAND...: COMMAND (a helper) records N failures
+	expect_fails() {
+		x_n=$1
+		x_desc=$2
+		shift 2
+		x_got=$(NFAIL=0; "$@" >/dev/null; echo "$NFAIL")
+		NCHECK=$((NCHECK + 1))
+		[ "$x_got" = "$x_n" ] || { NFAIL=$((NFAIL + 1)); echo "FAIL: lib.sh: $x_desc: $x_got failures, want $x_n"; }
+	}
+	POLL=1
+	start_sh fake 90x3 'printf " f_n1 0.4957 Hz  f_n2 1.689 Hz  f_a 1.414 Hz  u1 0.7769  u2 -1.592\n"
+printf " P_avg 323.04 W  P_dd 31.398 W  P_avg/P_dd 10.29  k_s,a 206.1  k_s,n 119.4 Nm/rad\n"
+printf "status here"
+exec sleep 60'
+	expect_fails 0 "see: text on the screen" see fake t "f_a 1.414 Hz"
+	expect_fails 1 "see: text not on the screen" see fake t "no such text"
+	expect_fails 0 "see_re: a matching line" see_re fake t '^ P_avg [0-9.]+ W'
+	expect_fails 1 "unseen: text still there" unseen fake t "P_dd"
+	expect_fails 0 "status_is: the bottom line" status_is fake t '^status here$'
+	expect_fails 1 "status_is: not the bottom line" status_is fake t 'P_avg'
+	expect_fails 0 "readout_is: the default report" readout_is fake t
+	expect_fails 1 "readout_is: another report" readout_is fake t -s k_s=55
+	expect_fails 1 "readout_is: a report one digit off" readout_is fake t -s m_o=6.82
+	PARTIAL=1
+	expect_fails 0 "readout_is, partial: all shown" readout_is fake t
+	expect_fails 1 "readout_is, partial: another report" readout_is fake t -s k_s=55
+	PARTIAL=
+	start_sh cut 60x3 'printf "f_n1 0.4957 Hz f_n2 1.689 Hz f_a 1.414 Hz u1 0.7769 u2\n"
+printf "P_avg 323.04 W P_dd 31.398 W P_avg/P_dd 10.29 k_s,a 206.1 k_\n"
+exec sleep 60'
+	expect_fails 1 "readout_is: values missing" readout_is cut t
+	PARTIAL=1
+	expect_fails 1 "readout_is, partial: a cut-off line" readout_is cut t
+	PARTIAL=
+	expect_fails 1 "exited: a running program" exited fake t 0 1
+	NCHECK=$((NCHECK + 1))
+	alive fake || fail "lib.sh: alive: the session runs"
+	stop fake
+	NCHECK=$((NCHECK + 1))
+	! alive fake || fail "lib.sh: stop: the session still runs"
+	start quits 40x5 C - -s
+	expect_fails 0 "start and exited: vsx -s exits 2" exited quits t 2
+	finish
+	;;
+esac

@@ -1,0 +1,195 @@
+# Presets in the explorer: `o` lists the shipped and the user's presets
+# and opens one, `s` saves the state under $XDG_CONFIG_HOME/vsx/presets
+# (or ~/.config when that is empty), and vsx report reads the saved file
+# back as the parameters shown; `vsx PRESET` starts on a preset.
+. tests/tui/lib.sh
+
+U=C.UTF-8
+X=xterm-256color
+PDIR=$XDG_CONFIG_HOME/vsx/presets
+
+# select NAME ENTRY: in the open list, moves the selection to ENTRY
+select_entry() {
+	screen "$1"
+	sel_from=$(grep -n '^ *> ' "$T/screen" | head -n 1 | cut -d: -f1)
+	sel_to=$(grep -nE "^ *(> )?$2 " "$T/screen" | head -n 1 | cut -d: -f1)
+	if [ -z "$sel_from" ] || [ -z "$sel_to" ]; then
+		return 1
+	fi
+	while [ "$sel_from" -lt "$sel_to" ]; do
+		keys "$1" Down
+		sel_from=$((sel_from + 1))
+	done
+	while [ "$sel_from" -gt "$sel_to" ]; do
+		keys "$1" Up
+		sel_from=$((sel_from - 1))
+	done
+	wait_for "$1" "> $2 "
+}
+
+# shown_is NAME DESC KEY REPORT: the slider KEY shows the report's value
+# (as the slider prints it, 6 significant digits)
+shown_is() {
+	w=$(awk -F '	' -v k="$3" '$1 == k { printf "%.6g", $2 }' "$4")
+	NCHECK=$((NCHECK + 1))
+	if [ -z "$w" ]; then
+		fail "$2: the report has no $3"
+		return
+	fi
+	grep -qE "^(> |  )$3 +$w " "$T/screen" ||
+		{ fail "$2: the slider $3 does not show $w (vsx report)"; dump; }
+}
+
+# --- open ---------------------------------------------------------------------
+start o 80x24 $U $X
+wait_for o "P_avg/P_dd"
+# leave the default first: pea, k_p 100
+keys o Tab Right Tab L
+slider_is o "pea, k_p L: 100" k_p "100 Nm/rad"
+keys o o
+see o "o: the preset list" "Open a preset"
+see o "o: lists presets/default" "presets/default "
+see o "o: lists presets/fig6a-sea" "presets/fig6a-sea "
+see o "o: lists presets/fig9b-pea" "presets/fig9b-pea "
+see_re o "o: the first entry is selected" '^ *> presets/'
+NCHECK=$((NCHECK + 1))
+select_entry o presets/fig6a-sea || { fail "o: cannot select presets/fig6a-sea"; dump; }
+keys o Enter
+status_is o "Enter: opened" '^opened presets/fig6a-sea'
+see o "Enter: sea again" "[sea]"
+slider_is o "fig6a-sea: k_s" k_s "50 Nm/rad"
+readout_is o "fig6a-sea: readout" presets/fig6a-sea.preset
+# Esc leaves the list without opening
+keys o o
+see o "o again: the list" "Open a preset"
+keys o Down Down Escape
+unseen o "Esc: the list is gone" "Open a preset"
+see o "Esc: still sea" "[sea]"
+readout_is o "Esc: readout unchanged" presets/fig6a-sea.preset
+# u undoes the open
+keys o u
+see o "u after opening: pea again" "[pea]"
+slider_is o "u after opening: k_p 100" k_p "100 Nm/rad"
+keys o q
+exited o "q" 0
+
+# --- save ---------------------------------------------------------------------
+start s 80x24 $U $X
+wait_for s "P_avg/P_dd"
+# sopea, k_s 123.25, k_po 100, 2.48 Hz, gravity off
+keys s Tab Right Right Tab
+see s "sopea" "[sopea]"
+keys s = C-u
+text s 123.25
+keys s Enter Down L Down Left g
+slider_is s "k_s typed" k_s "123.25 Nm/rad"
+slider_is s "k_po L" k_po "100 Nm/rad"
+slider_is s "freq_hz Left" freq_hz "2.48 Hz"
+see s "g: gravity off" "gravity off"
+keys s s
+status_is s "s: asks for a name" '^save preset as: _'
+text s mine
+status_is s "typing the name" '^save preset as: mine_'
+keys s Enter
+status_is s "Enter: saved, with the path" "^saved $PDIR/mine\.preset"
+NCHECK=$((NCHECK + 1))
+[ -f "$PDIR/mine.preset" ] || fail "s mine Enter: no $PDIR/mine.preset"
+NCHECK=$((NCHECK + 1))
+left=
+for f in "$PDIR"/* "$PDIR"/.[!.]*; do
+	[ -e "$f" ] || continue
+	case $f in *.preset) ;; *) left="$left ${f##*/}" ;; esac
+done
+[ -z "$left" ] || fail "saving left other files in $PDIR:$left"
+screen s
+cp "$T/screen" "$T/saved-screen"
+NCHECK=$((NCHECK + 1))
+if "$VSX" report "$PDIR/mine.preset" >"$T/mine" 2>"$T/err"; then
+	is_topo=$(awk -F '	' '$1 == "topology" { print $2 }' "$T/mine")
+	[ "$is_topo" = sopea ] || fail "vsx report mine.preset: topology '$is_topo', the screen shows [sopea]"
+	for k in k_s k_po freq_hz amp_deg; do
+		shown_is s "mine.preset" $k "$T/mine"
+	done
+	NCHECK=$((NCHECK + 1))
+	grep -qE '^gravity *= *off' "$PDIR/mine.preset" || fail "mine.preset: no 'gravity = off'"
+	readout_is s "the readout is vsx report mine.preset" "$PDIR/mine.preset"
+else
+	fail "vsx report $PDIR/mine.preset: $(head -c 200 "$T/err")"
+fi
+# the same name again asks first, Enter replaces
+keys s Right s
+text s mine
+keys s Enter
+status_is s "s mine again: asks before replacing" 'mine(\.preset)? exists'
+keys s Enter
+status_is s "Enter: replaced" "^saved $PDIR/mine\.preset"
+NCHECK=$((NCHECK + 1))
+grep -qE '^freq_hz *= *2\.5' "$PDIR/mine.preset" || fail "replaced mine.preset: freq_hz is not 2.5"
+# names that are not file names are refused
+keys s s
+text s ../evil
+keys s Enter
+status_is s "s ../evil: refused" '^not saved'
+NCHECK=$((NCHECK + 1))
+[ ! -e "$XDG_CONFIG_HOME/vsx/evil.preset" ] || fail "s ../evil wrote $XDG_CONFIG_HOME/vsx/evil.preset"
+keys s s
+text s x
+keys s Escape
+status_is s "s x Esc: cancelled" '^cancelled'
+NCHECK=$((NCHECK + 1))
+[ ! -e "$PDIR/x.preset" ] || fail "s x Esc saved x.preset"
+keys s q
+exited s "q" 0
+
+# --- the saved preset: listed by o, opened, and as vsx PRESET ---------------
+start l 80x24 $U $X
+wait_for l "P_avg/P_dd"
+keys l o
+see_re l "o: lists the user's preset mine" '^ *(> )?mine +mine: saved from the vsx explorer'
+NCHECK=$((NCHECK + 1))
+select_entry l mine || { fail "o: cannot select mine"; dump; }
+keys l Enter
+status_is l "Enter on mine: opened" '^opened mine'
+see l "mine: sopea" "[sopea]"
+readout_is l "mine opened: readout" "$PDIR/mine.preset"
+keys l q
+exited l "q" 0
+
+start a 80x24 $U $X "$PDIR/mine.preset"
+status_is a "vsx mine.preset: loaded" "^loaded $PDIR/mine\.preset"
+see a "vsx mine.preset: sopea" "[sopea]"
+slider_is a "vsx mine.preset: k_s" k_s "123.25 Nm/rad"
+slider_is a "vsx mine.preset: k_po" k_po "100 Nm/rad"
+readout_is a "vsx mine.preset: readout" "$PDIR/mine.preset"
+keys a q
+exited a "q" 0
+
+start f 80x24 $U $X presets/fig4-sipea.preset
+see f "vsx presets/fig4-sipea.preset: sipea" "[sipea]"
+readout_is f "vsx presets/fig4-sipea.preset: readout" presets/fig4-sipea.preset
+keys f q
+exited f "q" 0
+
+# --- XDG_CONFIG_HOME empty: ~/.config -----------------------------------------
+PRE='XDG_CONFIG_HOME=; export XDG_CONFIG_HOME' start e 80x24 $U $X
+wait_for e "P_avg/P_dd"
+keys e Right s
+text e other
+keys e Enter
+status_is e "XDG_CONFIG_HOME empty: saved under ~/.config" "^saved $HOME/\.config/vsx/presets/other\.preset"
+NCHECK=$((NCHECK + 1))
+[ -f "$HOME/.config/vsx/presets/other.preset" ] || fail "XDG_CONFIG_HOME empty: no ~/.config/vsx/presets/other.preset"
+NCHECK=$((NCHECK + 1))
+grep -qE '^k_s *= *55' "$HOME/.config/vsx/presets/other.preset" 2>/dev/null ||
+	fail "other.preset: no k_s = 55"
+keys e q
+exited e "q" 0
+
+# a preset that does not load: exit status 2 before the screen is touched
+NCHECK=$((NCHECK + 1))
+"$VSX" "$T/no-such.preset" </dev/null >"$T/out" 2>"$T/err"
+rc=$?
+[ "$rc" -eq 2 ] && grep -q '^vsx: ' "$T/err" ||
+	fail "vsx no-such.preset: exit status $rc, stderr '$(head -c 200 "$T/err")'"
+
+finish
