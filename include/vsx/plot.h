@@ -15,6 +15,8 @@ typedef struct {
 	int xlog, ylog;
 	int mode;            /* VSX_CANVAS_ASCII or VSX_CANVAS_BRAILLE */
 	int color;           /* 0: monochrome (series told apart by glyph/legend) */
+	int ylabel_cols;     /* at least this wide a y tick label column (aligns
+				stacked plots); 0: as the labels need */
 } vsx_plot_spec;
 
 typedef struct vsx_plot vsx_plot;

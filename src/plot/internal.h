@@ -55,6 +55,7 @@ struct vsx_plot {
 	char *title, *xlabel, *ylabel;
 	double xmin, xmax, ymin, ymax; /* as specified, NAN: from the data */
 	int xlog, ylog, mode, color;
+	int ylabel_cols;
 	pl_item *items; /* in the order added */
 	int nitems, capitems;
 	pl_mark *marks;

@@ -227,6 +227,8 @@ void pl_layout_compute(const vsx_plot *p, pl_layout *L)
 		if (w > L->ylab_w)
 			L->ylab_w = w;
 	}
+	if (L->ylab_w && L->ylab_w < p->ylabel_cols)
+		L->ylab_w = p->ylabel_cols;
 	if (L->ylab_w && C - L->ylab_w - 3 >= 4) {
 		L->in_col = L->ylab_w + 2;
 		L->in_cols = C - L->ylab_w - 3;

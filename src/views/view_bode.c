@@ -47,9 +47,11 @@ void vsx_view_bode(const vsx_view *a, vsx_grid *g)
 	int possrc = a->r->model.kind == VSX_MODEL_POS_SOURCE;
 	const char *lo = possrc ? "q_o/q_i" : "q_o/tau_i";
 	int hmag = g->rows >= 16 ? g->rows * 3 / 5 : g->rows;
+	/* both plots take a label column of 4 ("-100", "-400"), so that their
+	 * frequency axes line up */
 	vsx_plot_spec s = { "magnitude", "f [Hz]", possrc ? "dB re rad/rad" : "dB re rad/Nm",
 			    FMIN, FMAX, NAN, NAN, 1, 0,
-			    a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII, a->color };
+			    a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII, a->color, 4 };
 	/* the finite range, so that +-inf at the poles goes to the frame */
 	double ymin = INFINITY, ymax = -INFINITY;
 	for (int i = 0; i < n; i++) {

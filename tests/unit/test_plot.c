@@ -168,7 +168,7 @@ static void test_ticks_log(void **state)
 
 static vsx_plot_spec spec(int mode)
 {
-	vsx_plot_spec s = { NULL, NULL, NULL, NAN, NAN, NAN, NAN, 0, 0, mode, 0 };
+	vsx_plot_spec s = { NULL, NULL, NULL, NAN, NAN, NAN, NAN, 0, 0, mode, 0, 0 };
 	return s;
 }
 
@@ -399,7 +399,7 @@ static void test_frame_legend(void **state)
 	(void)state;
 	char buf[1024];
 	vsx_plot_spec s = { "Title", "f [Hz]", "|G| [dB]", 0.1, 10, NAN, NAN, 1, 0,
-			    VSX_CANVAS_ASCII, 1 };
+			    VSX_CANVAS_ASCII, 1, 0 };
 	vsx_plot *p = vsx_plot_alloc(60, 20, &s);
 	double x[] = { 0.1, 1, 10 }, y1[] = { 0, 1, 2 }, y2[] = { 2, 1, 0 };
 	vsx_plot_series(p, 3, x, y1, VSX_COL_RED, "a");
@@ -486,7 +486,7 @@ static void test_frame_legend(void **state)
 static vsx_plot *busy_plot(int cols, int rows, int mode)
 {
 	vsx_plot_spec s = { "A title that is rather long", "f [Hz]", "|q_o/tau_i| [dB]", NAN, NAN,
-			    NAN, NAN, 1, 0, mode, 1 };
+			    NAN, NAN, 1, 0, mode, 1, 0 };
 	vsx_plot *p = vsx_plot_alloc(cols, rows, &s);
 	assert_non_null(p);
 	double x[40], y[40], y2[40];
