@@ -65,6 +65,7 @@ typedef struct {
 	double def, min, max; /* numeric types */
 	double lo, hi;        /* typical range: sliders, paper's interval */
 	unsigned flags;
+	double tiny;          /* > 0: smaller positive values are refused */
 	const char *help;
 } vsx_param_info;
 

@@ -24,6 +24,7 @@ typedef struct {
 	double laws_from, laws_to;
 	int laws_points;
 	char map_axis[3][128];         /* KEY:FROM:TO:N, "" when unused */
+	int map_line[3];               /* their lines in the preset */
 } vsx_output;
 
 typedef struct {

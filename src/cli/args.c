@@ -6,12 +6,16 @@
 
 int cli_error(const char *fmt, ...)
 {
+	char msg[2048];
 	va_list ap;
-	fputs("vsx: ", stderr);
 	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
+	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	fputc('\n', stderr);
+	/* input quoted in a message must not drive the terminal */
+	for (char *c = msg; *c; c++)
+		if ((unsigned char)*c < 0x20 || *c == 0x7f)
+			*c = '?';
+	fprintf(stderr, "vsx: %s\n", msg);
 	return CLI_USAGE;
 }
 

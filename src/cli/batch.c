@@ -119,10 +119,15 @@ int cmd_batch(int argc, char **argv)
 			int n = 0;
 			for (int k = 0; k < VSX_MAP_MAX_AXES && os[i].map_axis[k][0]; k++, n++)
 				if (vsx_axis_parse(os[i].map_axis[k], &axes[n], &e))
-					return cli_error("%s: [output] map_%c: %s", a.presets[i], "xyz"[k],
-							 e.msg);
+					return cli_error("%s:%d: map_%c: %s", a.presets[i], os[i].map_line[k],
+							 "xyz"[k], e.msg);
+			for (int k = 0; k < n; k++)
+				if (vsx_map_check(&ps[i], &axes[k], 1, &e))
+					return cli_error("%s:%d: map_%c: %s", a.presets[i], os[i].map_line[k],
+							 "xyz"[k], e.msg);
 			if (vsx_map_check(&ps[i], axes, n, &e))
-				return cli_error("%s: [output] %s", a.presets[i], e.msg);
+				return cli_error("%s:%d: [output] map grid: %s", a.presets[i],
+						 os[i].map_line[0], e.msg);
 		}
 	}
 	struct stat sb;

@@ -1,5 +1,6 @@
 #include <fftw3.h>
 #include <locale.h>
+#include <signal.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -23,6 +24,8 @@ static const struct {
 int main(int argc, char **argv)
 {
 	setlocale(LC_CTYPE, "");
+	/* over a file size limit a write fails (EFBIG) instead of killing us */
+	signal(SIGXFSZ, SIG_IGN);
 	if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
 		help_main(stdout);
 		return CLI_OK;

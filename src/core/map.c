@@ -79,7 +79,9 @@ double vsx_axis_value(const vsx_axis *a, int i)
 	int d1 = decimals(a->from), d2 = decimals(step);
 	if (d1 >= 0 && d2 >= 0) {
 		double p = pow(10, d1 > d2 ? d1 : d2), r = round(v * p) / p;
-		if (fabs(r - v) <= 1e-12 * fmax(fabs(v), fabs(step)))
+		/* never outside FROM..TO (FROM = TO: every point is FROM) */
+		if (fabs(r - v) <= 1e-12 * fmax(fabs(v), fabs(step)) &&
+		    r >= fmin(a->from, a->to) && r <= fmax(a->from, a->to))
 			v = r;
 	}
 	return v;

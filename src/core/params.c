@@ -20,49 +20,49 @@ const char *const vsx_traj_names[VSX_NTRAJ] = { "sine", "harmonics", "file" };
 /* name section unit type offset def min max lo hi flags help */
 const vsx_param_info vsx_param_table[] = {
 	{ "topology", "model", "", VSX_PT_TOPOLOGY, OFF(topology), 0, 0, 0, 0, 0, 0,
-	  "actuator topology: sea, pea, sopea, sipea or siopea" },
+	  0, "actuator topology: sea, pea, sopea, sipea or siopea" },
 	{ "k_s", "stiffness", "Nm/rad", VSX_PT_DOUBLE, OFF(k_s), 50, 0, K_MAX, 10, 750, OPEN | MAP,
-	  "serial stiffness between output and input inertia" },
+	  1e-6, "serial stiffness between output and input inertia" },
 	{ "k_pi", "stiffness", "Nm/rad", VSX_PT_DOUBLE, OFF(k_pi), 50, 0, K_MAX, 10, 750, MAP,
-	  "input parallel stiffness (sipea, siopea)" },
+	  0, "input parallel stiffness (sipea, siopea)" },
 	{ "k_po", "stiffness", "Nm/rad", VSX_PT_DOUBLE, OFF(k_po), 50, 0, K_MAX, 10, 750, MAP,
-	  "output parallel stiffness (sopea, siopea)" },
+	  0, "output parallel stiffness (sopea, siopea)" },
 	{ "k_p", "stiffness", "Nm/rad", VSX_PT_DOUBLE, OFF(k_p), 50, 0, K_MAX, 10, 750, MAP,
-	  "parallel stiffness of the pea" },
+	  0, "parallel stiffness of the pea" },
 	{ "d_s", "damping", "Nm s/rad", VSX_PT_DOUBLE, OFF(d_s), 0, 0, 1e9, 0, 10, 0,
-	  "serial damping (transfer functions only)" },
+	  0, "serial damping (transfer functions only)" },
 	{ "d_pi", "damping", "Nm s/rad", VSX_PT_DOUBLE, OFF(d_pi), 0, 0, 1e9, 0, 10, 0,
-	  "input parallel damping (transfer functions only)" },
+	  0, "input parallel damping (transfer functions only)" },
 	{ "d_po", "damping", "Nm s/rad", VSX_PT_DOUBLE, OFF(d_po), 0, 0, 1e9, 0, 10, 0,
-	  "output parallel damping (transfer functions only)" },
+	  0, "output parallel damping (transfer functions only)" },
 	{ "d_p", "damping", "Nm s/rad", VSX_PT_DOUBLE, OFF(d_p), 0, 0, 1e9, 0, 10, 0,
-	  "parallel damping of the pea (transfer functions only)" },
+	  0, "parallel damping of the pea (transfer functions only)" },
 	{ "m_o", "model", "kg", VSX_PT_DOUBLE, OFF(m_o), 6.81, 0, 1e6, 0, 20, 0,
-	  "output (link) mass" },
+	  0, "output (link) mass" },
 	{ "g", "model", "m/s^2", VSX_PT_DOUBLE, OFF(g), 9.81, 0, 1e3, 0, 20, 0,
-	  "gravitational acceleration" },
+	  0, "gravitational acceleration" },
 	{ "l", "model", "m", VSX_PT_DOUBLE, OFF(l), 0.35, 0, 1e3, 0, 1, 0,
-	  "distance from joint to the output's centre of mass" },
+	  0, "distance from joint to the output's centre of mass" },
 	{ "I_o", "model", "kg m^2", VSX_PT_DOUBLE, OFF(I_o), 0.93, 0, 1e6, 0.1, 5, OPEN,
-	  "output (link) inertia" },
+	  1e-9, "output (link) inertia" },
 	{ "I_i", "model", "kg m^2", VSX_PT_DOUBLE, OFF(I_i), 1.15, 0, 1e6, 0.1, 5, OPEN,
-	  "input (rotor) inertia reflected through the gear" },
+	  1e-9, "input (rotor) inertia reflected through the gear" },
 	{ "freq_hz", "trajectory", "Hz", VSX_PT_DOUBLE, OFF(freq_hz), 2.5, 0, 1e3, 0.1, 3.5, OPEN | MAP,
-	  "trajectory frequency (fundamental)" },
+	  1e-6, "trajectory frequency (fundamental)" },
 	{ "amp_deg", "trajectory", "deg", VSX_PT_DOUBLE, OFF(amp_deg), 10, 0, 180, 1, 45, OPEN | MAP,
-	  "amplitude of the sine trajectory" },
+	  1e-6, "amplitude of the sine trajectory" },
 	{ "periods", "trajectory", "", VSX_PT_INT, OFF(periods), 5, 1, 1000, 1, 20, 0,
-	  "periods in t_m; the orbit is periodic, so no output depends on it" },
+	  0, "periods in t_m; the orbit is periodic, so no output depends on it" },
 	{ "trajectory", "trajectory", "", VSX_PT_TRAJ, OFF(trajectory), 0, 0, 0, 0, 0, 0,
-	  "output trajectory: sine, harmonics or file" },
+	  0, "output trajectory: sine, harmonics or file" },
 	{ "harmonics", "trajectory", "deg/deg", VSX_PT_HARMONICS, OFF(n_harm), 0, 0, 0, 0, 0, 0,
-	  "AMP/PHASE,... amplitude and phase in deg of harmonics 1, 2, ..." },
+	  0, "AMP/PHASE,... amplitude and phase in deg of harmonics 1, 2, ..." },
 	{ "trajectory_file", "trajectory", "", VSX_PT_PATH, OFF(trajectory_file), 0, 0, 0, 0, 0, 0,
-	  "CSV of one period of q_o in deg (one value or time,value per line)" },
+	  0, "CSV of one period of q_o in deg (one value or time,value per line)" },
 	{ "gravity", "model", "", VSX_PT_BOOL, OFF(gravity), 1, 0, 1, 0, 1, 0,
-	  "gravity torque m_o g l sin(q_o) on the output: on or off" },
+	  0, "gravity torque m_o g l sin(q_o) on the output: on or off" },
 	{ "input_inertia", "model", "", VSX_PT_BOOL, OFF(input_inertia), 1, 0, 1, 0, 1, 0,
-	  "input inertia I_i; off = ideal position source at the input" },
+	  0, "input inertia I_i; off = ideal position source at the input" },
 };
 const size_t vsx_param_count = sizeof vsx_param_table / sizeof vsx_param_table[0];
 
@@ -124,6 +124,10 @@ int vsx_param_set_double(vsx_params *p, const vsx_param_info *pi, double v,
 	int below = (pi->flags & VSX_PF_MIN_OPEN) ? v <= pi->min : v < pi->min;
 	if (below || v > pi->max)
 		return range_err(pi, shown, below, e);
+	if (v > 0 && v < pi->tiny)
+		return vsx_err_set(e, VSX_ERANGE,
+				   "%s must be >= %g %s (smaller values overflow the model's numbers), got %s",
+				   pi->name, pi->tiny, pi->unit, shown);
 	if (pi->type == VSX_PT_INT) {
 		if (v != floor(v))
 			return vsx_err_set(e, VSX_EINVAL, "%s must be a whole number, got %s",
@@ -181,6 +185,8 @@ static int parse_harmonics(vsx_params *p, const char *v, vsx_err *e)
 		if (n == VSX_HARM_MAX)
 			return vsx_err_set(e, VSX_ELIMIT, "harmonics: at most %d entries",
 					   VSX_HARM_MAX);
+		char orig[128];
+		snprintf(orig, sizeof orig, "%s", tok);
 		char *slash = strchr(tok, '/');
 		if (slash)
 			*slash = '\0';
@@ -188,7 +194,7 @@ static int parse_harmonics(vsx_params *p, const char *v, vsx_err *e)
 		    (slash && vsx_parse_double(slash + 1, &ph[n])))
 			return vsx_err_set(e, VSX_EINVAL,
 					   "harmonics: entry %d must be AMP or AMP/PHASE in deg, got '%s'",
-					   n + 1, tok);
+					   n + 1, orig);
 		if (!slash)
 			ph[n] = 0;
 		if (fabs(amp[n]) > 180)

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "vsx/map.h"
 #include "vsx/num.h"
 #include "vsx/preset.h"
 
@@ -70,6 +71,16 @@ static char *read_line(char *str, int num, void *stream)
 		return NULL;
 	str[n] = '\0';
 	r->lineno++;
+	/* inih also splits KEY: VALUE; vsx's format is KEY = VALUE */
+	{
+		const char *s = str + strspn(str, " \t");
+		size_t k = strcspn(s, "=:");
+		if (*s && *s != '#' && *s != ';' && *s != '[' && s[k] == ':') {
+			r->failed = VSX_EFORMAT;
+			vsx_err_set(r->e, VSX_EFORMAT, "%s:%d: expected KEY = VALUE", r->path, r->lineno);
+			return NULL;
+		}
+	}
 	/* the first comment lines describe the preset */
 	if (r->in_header && r->info) {
 		const char *s = str;
@@ -164,9 +175,16 @@ static int output_key(reader *r, const char *name, const char *value)
 	const char *axes[3] = { "map_x", "map_y", "map_z" };
 	for (int i = 0; i < 3; i++)
 		if (!strcmp(name, axes[i])) {
+			vsx_axis ax;
+			vsx_err ae;
 			if (strlen(value) >= sizeof o->map_axis[i])
 				return fail(r, VSX_ELIMIT, "map axis spec too long");
+			if (vsx_axis_parse(value, &ax, &ae)) {
+				snprintf(msg, sizeof msg, "%s: %.300s", axes[i], ae.msg);
+				return fail(r, VSX_EINVAL, msg);
+			}
 			strcpy(o->map_axis[i], value);
+			o->map_line[i] = r->lineno;
 			return 1;
 		}
 	snprintf(msg, sizeof msg, "unknown key '%.60s' in [output]", name);
@@ -180,7 +198,7 @@ static int handler(void *user, const char *section, const char *name, const char
 	if (r->failed)
 		return 0;
 	for (int i = 0; i < r->nseen; i++)
-		if (!strcmp(r->seen[i], name) && strcmp(name, "version")) {
+		if (!strcmp(r->seen[i], name)) {
 			snprintf(msg, sizeof msg, "duplicate key '%.40s'", name);
 			return fail(r, VSX_EINVAL, msg);
 		}
@@ -223,9 +241,13 @@ static int handler(void *user, const char *section, const char *name, const char
 	if (pi->type == VSX_PT_PATH && value[0] && value[0] != '/') {
 		/* relative to the preset's folder; stored absolute, so that a
 		 * preset written back elsewhere still finds the file */
-		if ((size_t)snprintf(path, sizeof path, "%s/%s", r->dir[0] ? r->dir : ".", value) >=
-		    sizeof path)
+		char cwd[VSX_PATH_MAX / 2] = "";
+		if (r->dir[0] != '/' && !getcwd(cwd, sizeof cwd))
+			cwd[0] = '\0';
+		if ((size_t)snprintf(path, sizeof path, "%s%s%s/%s", cwd, cwd[0] ? "/" : "",
+				     r->dir[0] ? r->dir : ".", value) >= sizeof path)
 			return fail(r, VSX_ELIMIT, "trajectory_file: path too long");
+		/* a file that does not exist (yet) keeps the joined path */
 		value = realpath(path, real) ? real : path;
 	}
 	vsx_err e;
@@ -280,6 +302,9 @@ int vsx_preset_read(const char *path, vsx_params *p, vsx_output *out, vsx_preset
 		return vsx_err_set(e, VSX_EIO, "%s: cannot read", path);
 	if (r.nkeys == 0)
 		return vsx_err_set(e, VSX_EFORMAT, "%s: empty preset (no KEY = VALUE lines)", path);
+	if (out && out->map_axis[2][0] && !out->map_axis[1][0])
+		return vsx_err_set(e, VSX_EINVAL, "%s:%d: [output] map_z needs map_y", path,
+				   out->map_line[2]);
 	if (out && (out->bode_points == 1 ? out->bode_from != out->bode_to
 					   : !(out->bode_from < out->bode_to)))
 		return vsx_err_set(e, VSX_EINVAL,
@@ -326,16 +351,17 @@ int vsx_preset_write(const char *path, const vsx_params *p, const char *descript
 		return vsx_err_set(e, VSX_ELIMIT, "%s: path too long", path);
 	int fd = mkstemp(tmp);
 	if (fd < 0)
-		return vsx_err_set(e, VSX_EIO, "cannot save %s: %s", path, strerror(errno));
+		return vsx_err_set(e, VSX_EIO, "%s; %s not saved", strerror(errno), path);
 	FILE *fp = fdopen(fd, "w");
 	if (!fp) {
 		int err = errno;
 		close(fd);
 		unlink(tmp);
-		return vsx_err_set(e, VSX_EIO, "cannot save %s: %s", path, strerror(err));
+		return vsx_err_set(e, VSX_EIO, "%s; %s not saved", strerror(err), path);
 	}
 	struct stat old;
-	fchmod(fd, stat(path, &old) == 0 ? (old.st_mode & 07777) : 0644);
+	int had_old = stat(path, &old) == 0;
+	fchmod(fd, had_old ? (old.st_mode & 07777) : 0644);
 	int ok = write_all(fp, p, description);
 	int err = ok ? 0 : (errno ? errno : EIO);
 	if (ok && fsync(fd)) {
@@ -352,8 +378,8 @@ int vsx_preset_write(const char *path, const vsx_params *p, const char *descript
 	}
 	if (!ok) {
 		unlink(tmp);
-		return vsx_err_set(e, VSX_EIO, "cannot save %s: %s (the old file is untouched)", path,
-				   strerror(err));
+		return vsx_err_set(e, VSX_EIO, "%s; %s not saved%s", strerror(err), path,
+				   had_old ? ", the old file is untouched" : "");
 	}
 	/* make the rename itself durable */
 	char dir[VSX_PATH_MAX];

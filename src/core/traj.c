@@ -56,10 +56,23 @@ static int read_samples(FILE *fp, const char *path, double **out, int *count, vs
 	int lineno = 0, header_ok = 1;
 	if (!v)
 		return vsx_err_set(e, VSX_ENOMEM, "%s: out of memory", path);
-	while (fgets(line, sizeof line, fp)) {
+	for (;;) {
+		/* a line by bytes, so that a NUL in it is seen */
+		size_t len = 0;
+		int c = EOF;
+		while (len < sizeof line - 1 && (c = getc(fp)) != EOF && c != '\n') {
+			if (c == '\0') {
+				free(v);
+				return vsx_err_set(e, VSX_EFORMAT, "%s:%d: binary data (NUL byte), not a CSV",
+						   path, lineno + 1);
+			}
+			line[len++] = (char)c;
+		}
+		if (c == EOF && len == 0)
+			break;
+		line[len] = '\0';
 		lineno++;
-		size_t len = strlen(line);
-		if (len == sizeof line - 1 && line[len - 1] != '\n' && !feof(fp)) {
+		if (len == sizeof line - 1 && c != '\n' && c != EOF) {
 			free(v);
 			return vsx_err_set(e, VSX_EFORMAT, "%s:%d: line longer than %zu characters",
 					   path, lineno, sizeof line - 2);

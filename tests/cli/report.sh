@@ -211,7 +211,7 @@ for k in f_a_hz p_avg_w k_s_antiresonance k_s_natural; do
 	v=$(val $k "$T/default")
 	ok report -s k_s="$v" && is "report: k_s=$v ($k) reads back" "$(val k_s)" "$v"
 done
-for v in 0.30000000000000004 123456.78901234567 1e-300 999999999999.9999 \
+for v in 0.30000000000000004 123456.78901234567 1.0000000000000002e-06 999999999999.9999 \
 	3.141592653589793 1e12; do
 	ok report -s k_s="$v" || continue
 	near "report: k_s=$v reads back as the same double" "$(val k_s)" "$v" 0
