@@ -39,10 +39,10 @@ void help_keys(FILE *fp)
 		vsx_param_format(&d, pi, def, sizeof def);
 		if (pi->type == VSX_PT_DOUBLE || pi->type == VSX_PT_INT) {
 			char lo[VSX_NUM_BUF], hi[VSX_NUM_BUF];
-			vsx_fmt_double(lo, pi->min);
-			vsx_fmt_double(hi, pi->max);
-			snprintf(range, sizeof range, "%s%s..%s", (pi->flags & VSX_PF_MIN_OPEN) ? ">" : "",
-				 lo, hi);
+			snprintf(lo, sizeof lo, "%g", pi->tiny > 0 ? pi->tiny : pi->min);
+			snprintf(hi, sizeof hi, "%g", pi->max);
+			snprintf(range, sizeof range, "%s%s..%s",
+				 pi->tiny > 0 ? "" : (pi->flags & VSX_PF_MIN_OPEN) ? ">" : "", lo, hi);
 		}
 		fprintf(fp, "  %-15s %-9s %-10s %-12s %s%s\n", pi->name, pi->unit[0] ? pi->unit : "-",
 			def[0] ? def : "-", range[0] ? range : "", pi->help,
