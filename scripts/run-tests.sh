@@ -27,11 +27,41 @@ done
 for t in tests/cli/*.sh tests/tui/*.sh; do
 	[ -e "$t" ] || continue
 	case $(basename "$t") in lib*) continue ;; esac
-	run "cli/$(basename "$t" .sh)" sh "$t" "$B/vsx"
+	dir=$(basename "$(dirname "$t")")
+	run "$dir/$(basename "$t" .sh)" sh "$t" "$B/vsx"
 done
 if [ -f man/vsx.1 ]; then
 	run man-lint sh -c 'out=$(mandoc -Tlint -W warning man/vsx.1 2>&1); echo "$out"; [ -z "$out" ]'
 fi
+# fuzzing: FUZZ_TIME seconds per harness of tests/fuzz (0: none)
+skip=0
+FUZZ_TIME=${FUZZ_TIME:-5}
+if [ "$FUZZ_TIME" != 0 ] && [ -n "$(ls tests/fuzz/fuzz_*.c 2>/dev/null)" ]; then
+	B=$B sh scripts/fuzz.sh build >"$B/test-logs/fuzz-build.log" 2>&1
+	st=$?
+	if [ "$st" -eq 77 ]; then
+		skip=$((skip + 1))
+		echo "skip fuzz: $(sed -n "s/^fuzz: skipped: //p" "$B/test-logs/fuzz-build.log" | head -n 1)"
+	elif [ "$st" -ne 0 ]; then
+		fail=$((fail + 1))
+		echo "FAIL fuzz-build"
+		sed 's/^/    /' "$B/test-logs/fuzz-build.log" | tail -40
+	else
+		for f in tests/fuzz/fuzz_*.c; do
+			n=${f##*/fuzz_}
+			n=${n%.c}
+			run "fuzz/$n" sh scripts/fuzz.sh run "$n" "$FUZZ_TIME"
+		done
+	fi
+fi
+# make asan: any report the sanitizers wrote fails the run
+if [ -n "${SANITIZER_LOG_DIR:-}" ]; then
+	run sanitizer-logs sh -c 'for f in "$1"/*; do [ -f "$f" ] || continue; echo "--- $f"; head -60 "$f"; bad=1; done; [ -z "${bad:-}" ]' sh "$SANITIZER_LOG_DIR"
+fi
 echo
-echo "$pass passed, $fail failed"
+if [ "$skip" -gt 0 ]; then
+	echo "$pass passed, $fail failed, $skip skipped"
+else
+	echo "$pass passed, $fail failed"
+fi
 [ "$fail" -eq 0 ]
