@@ -63,6 +63,13 @@ ascii vt "$d"
 keys vt q
 exited vt "$d: q" 0
 
+# screen-256color (tmux's and screen's own TERM): braille and the usual screen
+d="80x24 LANG=C.UTF-8 TERM=screen-256color"
+start sc 80x24 C.UTF-8 screen-256color
+first_screen sc "$d"
+keys sc q
+exited sc "$d: q" 0
+
 # colour on xterm-256color, none with NO_COLOR set or on a vt100
 # (capture-pane -e: SGR 30-37 / 38 foreground colours)
 colours() {
