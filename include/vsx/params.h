@@ -91,6 +91,9 @@ int vsx_param_assign(vsx_params *p, const char *assignment, vsx_err *e);
 int vsx_param_set_double(vsx_params *p, const vsx_param_info *pi, double v,
 			 vsx_err *e);
 double vsx_param_get_double(const vsx_params *p, const vsx_param_info *pi);
+/* Stores v in a double key without checking it: for values already in
+ * range (grid points between checked ends, sweeps of a slider's range). */
+void vsx_param_put_double(vsx_params *p, const vsx_param_info *pi, double v);
 
 /* Text of the current value, as a preset would store it. */
 void vsx_param_format(const vsx_params *p, const vsx_param_info *pi,

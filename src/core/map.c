@@ -160,11 +160,6 @@ static void index_of(const job *j, const int *ax, int nax, size_t flat, int *idx
 	}
 }
 
-static void set_value(vsx_params *p, const vsx_param_info *pi, double v)
-{
-	*(double *)((char *)p + pi->offset) = v;
-}
-
 static void run_task(worker *wk, size_t task)
 {
 	job *j = wk->j;
@@ -176,7 +171,7 @@ static void run_task(worker *wk, size_t task)
 	vsx_params p = *j->base;
 	index_of(j, j->tax, j->ntax, combo, idx);
 	for (int k = 0; k < j->ntax; k++)
-		set_value(&p, m->axis[j->tax[k]].key, j->values[j->tax[k]][idx[j->tax[k]]]);
+		vsx_param_put_double(&p, m->axis[j->tax[k]].key, j->values[j->tax[k]][idx[j->tax[k]]]);
 	if (wk->current != (long)combo) {
 		const vsx_traj *tr = j->fixed_traj;
 		if (!tr) {
@@ -191,7 +186,7 @@ static void run_task(worker *wk, size_t task)
 	for (size_t s = s0; s < s1; s++) {
 		index_of(j, j->sax, j->nsax, s, idx);
 		for (int k = 0; k < j->nsax; k++)
-			set_value(&p, m->axis[j->sax[k]].key, j->values[j->sax[k]][idx[j->sax[k]]]);
+			vsx_param_put_double(&p, m->axis[j->sax[k]].key, j->values[j->sax[k]][idx[j->sax[k]]]);
 		vsx_power_model pm;
 		vsx_power_model_from_params(&p, &pm);
 		size_t g = vsx_map_index(m, idx);

@@ -139,6 +139,12 @@ int vsx_param_set_double(vsx_params *p, const vsx_param_info *pi, double v,
 	return VSX_OK;
 }
 
+void vsx_param_put_double(vsx_params *p, const vsx_param_info *pi, double v)
+{
+	if (pi->type == VSX_PT_DOUBLE)
+		*dptr(p, pi) = v;
+}
+
 double vsx_param_get_double(const vsx_params *p, const vsx_param_info *pi)
 {
 	const char *base = (const char *)p + pi->offset;

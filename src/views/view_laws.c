@@ -22,7 +22,7 @@ void vsx_view_laws(const vsx_view *a, vsx_grid *g)
 	vsx_params q = *a->p;
 	for (int i = 0; i < n; i++) {
 		k[i] = sl->lo + (sl->hi - sl->lo) * i / (n - 1);
-		*(double *)((char *)&q + sl->pi->offset) = k[i];
+		vsx_param_put_double(&q, sl->pi, k[i]);
 		vsx_model m;
 		vsx_modes md;
 		vsx_model_from_params(&q, &m);

@@ -21,8 +21,7 @@ static void keys(const vsx_params *p, const char **x, const char **y)
 
 static void set(vsx_params *p, const char *key, double v)
 {
-	const vsx_param_info *pi = vsx_param_find(key);
-	*(double *)((char *)p + pi->offset) = v;
+	vsx_param_put_double(p, vsx_param_find(key), v);
 }
 
 /* a law curve: for each value of the key that is varied along the

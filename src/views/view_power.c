@@ -50,7 +50,7 @@ static void compute(cache *c, const vsx_params *p, const vsx_param_info *ki, dou
 	vsx_params q = *p;
 	for (int i = 0; i < n; i++) {
 		c->k[i] = klo + (khi - klo) * i / (n - 1);
-		*(double *)((char *)&q + ki->offset) = c->k[i];
+		vsx_param_put_double(&q, ki, c->k[i]);
 		vsx_power_model_from_params(&q, &m);
 		c->pk[i] = vsx_power_avg(w, &m, scratch);
 	}
