@@ -34,7 +34,9 @@ static int run_one(const char *dir, const char *name, const char *kind, const vs
 		   const vsx_output *o, int csv)
 {
 	char path[VSX_PATH_MAX + 64], tmp[VSX_PATH_MAX + 80];
-	snprintf(path, sizeof path, "%s/%s-%s.%s", dir, name, kind, csv ? "csv" : "tsv");
+	int len = snprintf(path, sizeof path, "%s/%s-%s.%s", dir, name, kind, csv ? "csv" : "tsv");
+	if (len < 0 || (size_t)len >= sizeof path)
+		return cli_error("batch: output path too long: %s/%s-%s", dir, name, kind), CLI_FAIL;
 	snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
 	int fd = mkstemp(tmp);
 	if (fd < 0)

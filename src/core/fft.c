@@ -1,8 +1,10 @@
 #include <complex.h>
 #include <fftw3.h>
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 
+#include "fftplan.h"
 #include "vsx/fft.h"
 
 struct vsx_fft {
@@ -11,6 +13,33 @@ struct vsx_fft {
 	fftw_complex *spec, *work;
 	fftw_plan fwd, inv;
 };
+
+static pthread_mutex_t planner = PTHREAD_MUTEX_INITIALIZER;
+
+fftw_plan vsx_fft_plan_r2c(int n, double *in, fftw_complex *out)
+{
+	pthread_mutex_lock(&planner);
+	fftw_plan p = fftw_plan_dft_r2c_1d(n, in, out, FFTW_ESTIMATE);
+	pthread_mutex_unlock(&planner);
+	return p;
+}
+
+fftw_plan vsx_fft_plan_c2r(int n, fftw_complex *in, double *out)
+{
+	pthread_mutex_lock(&planner);
+	fftw_plan p = fftw_plan_dft_c2r_1d(n, in, out, FFTW_ESTIMATE);
+	pthread_mutex_unlock(&planner);
+	return p;
+}
+
+void vsx_fft_plan_destroy(fftw_plan p)
+{
+	if (!p)
+		return;
+	pthread_mutex_lock(&planner);
+	fftw_destroy_plan(p);
+	pthread_mutex_unlock(&planner);
+}
 
 vsx_fft *vsx_fft_init(int n)
 {
@@ -27,8 +56,8 @@ vsx_fft *vsx_fft_init(int n)
 	f->spec = fftw_alloc_complex((size_t)f->nc);
 	f->work = fftw_alloc_complex((size_t)f->nc);
 	if (f->in && f->out && f->spec && f->work) {
-		f->fwd = fftw_plan_dft_r2c_1d(n, f->in, f->spec, FFTW_ESTIMATE);
-		f->inv = fftw_plan_dft_c2r_1d(n, f->work, f->out, FFTW_ESTIMATE);
+		f->fwd = vsx_fft_plan_r2c(n, f->in, f->spec);
+		f->inv = vsx_fft_plan_c2r(n, f->work, f->out);
 	}
 	if (!f->fwd || !f->inv) {
 		vsx_fft_destroy(f);
@@ -43,10 +72,8 @@ void vsx_fft_destroy(vsx_fft *f)
 {
 	if (!f)
 		return;
-	if (f->fwd)
-		fftw_destroy_plan(f->fwd);
-	if (f->inv)
-		fftw_destroy_plan(f->inv);
+	vsx_fft_plan_destroy(f->fwd);
+	vsx_fft_plan_destroy(f->inv);
 	fftw_free(f->in);
 	fftw_free(f->out);
 	fftw_free(f->spec);

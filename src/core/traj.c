@@ -7,6 +7,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "fftplan.h"
 #include "vsx/fft.h"
 #include "vsx/num.h"
 #include "vsx/traj.h"
@@ -155,7 +156,7 @@ int vsx_traj_read_csv(vsx_traj *tr, const char *path, vsx_err *e)
 	if (nh > VSX_TRAJ_HMAX)
 		nh = VSX_TRAJ_HMAX;
 	fftw_complex *S = fftw_alloc_complex((size_t)(n / 2 + 1));
-	fftw_plan plan = S ? fftw_plan_dft_r2c_1d(n, v, S, FFTW_ESTIMATE) : NULL;
+	fftw_plan plan = S ? vsx_fft_plan_r2c(n, v, S) : NULL;
 	if (!plan) {
 		fftw_free(S);
 		free(v);
@@ -183,7 +184,7 @@ int vsx_traj_read_csv(vsx_traj *tr, const char *path, vsx_err *e)
 	}
 	while (tr->nh > 1 && tr->a[tr->nh - 1] == 0 && tr->b[tr->nh - 1] == 0)
 		tr->nh--;
-	fftw_destroy_plan(plan);
+	vsx_fft_plan_destroy(plan);
 	fftw_free(S);
 	free(v);
 	return VSX_OK;

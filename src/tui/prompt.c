@@ -57,7 +57,11 @@ static int finish(app *a)
 		app_status(a, "not saved: cannot create the preset folder (XDG_CONFIG_HOME or HOME)");
 		return TUI_REDRAW;
 	}
-	snprintf(path, sizeof path, "%s/%s.preset", dir, name);
+	int len = snprintf(path, sizeof path, "%s/%s.preset", dir, name);
+	if (len < 0 || (size_t)len >= sizeof path) {
+		app_status(a, "not saved: the preset folder's path is too long");
+		return TUI_REDRAW;
+	}
 	if (!a->confirm_replace && access(path, F_OK) == 0) {
 		a->confirm_replace = 1;
 		a->prompt = PROMPT_SAVE;

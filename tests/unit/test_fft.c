@@ -7,6 +7,7 @@
  *   integral_0^t sin(k w t) = (1 - cos(k theta))/(k w),  integral c = c t. */
 #include <float.h>
 #include <math.h>
+#include <pthread.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -239,6 +240,50 @@ static void test_synthesize(void **state)
 	vsx_fft_destroy(f);
 }
 
+/* FFTW's planner is not thread-safe: the explorer's map worker plans
+ * while the main thread does. Two threads planning, using and
+ * destroying transforms of many sizes at once must each get exact
+ * derivatives (and, under ASan, no double free in the planner). */
+struct planner_job {
+	int seed, bad;
+};
+
+static void *plan_many(void *arg)
+{
+	struct planner_job *j = arg;
+	for (int r = 0; r < 300; r++) {
+		int n = 4 + 2 * ((r * 7 + j->seed * 13) % 90);
+		vsx_fft *f = vsx_fft_init(n);
+		if (!f) {
+			j->bad++;
+			continue;
+		}
+		double *in = vsx_fft_input(f), out[200];
+		for (int i = 0; i < n; i++)
+			in[i] = cos(TAU * i / n);
+		vsx_fft_execute(f);
+		vsx_fft_derivative(f, 1, 1.0, out);
+		for (int i = 0; i < n; i++)
+			if (fabs(out[i] + sin(TAU * i / n)) > 1e-12)
+				j->bad++;
+		vsx_fft_destroy(f);
+	}
+	return NULL;
+}
+
+static void test_plan_in_threads(void **state)
+{
+	(void)state;
+	pthread_t t[2];
+	struct planner_job job[2] = { { 1, 0 }, { 2, 0 } };
+	for (int k = 0; k < 2; k++)
+		assert_int_equal(pthread_create(&t[k], NULL, plan_many, &job[k]), 0);
+	for (int k = 0; k < 2; k++)
+		pthread_join(t[k], NULL);
+	assert_int_equal(job[0].bad, 0);
+	assert_int_equal(job[1].bad, 0);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -249,6 +294,7 @@ int main(void)
 		cmocka_unit_test(test_antiderivative),
 		cmocka_unit_test(test_harmonic),
 		cmocka_unit_test(test_synthesize),
+		cmocka_unit_test(test_plan_in_threads),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
