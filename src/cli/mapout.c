@@ -1,5 +1,6 @@
-/* vsx map's table: the rows are formatted in parallel, a chunk per
- * thread, and written in order. */
+/* vsx map's table: formatter threads turn chunks of rows into text
+ * while the calling thread writes the finished chunks in order, so the
+ * writing overlaps the formatting. */
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
@@ -7,10 +8,12 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "vsx/mem.h"
 #include "vsx/num.h"
 
-#define CHUNK 16384 /* rows */
+#define CHUNK 8192 /* rows */
 #define MAX_THREADS 64
+#define RING (2 * MAX_THREADS) /* chunks formatted ahead of the writer */
 
 /* formatted values of one axis, each computed once */
 typedef struct {
@@ -19,13 +22,21 @@ typedef struct {
 } axis_text;
 
 typedef struct {
+	char *buf; /* room for CHUNK rows, reused from chunk to chunk */
+	size_t len;
+	size_t ready; /* 1 + the chunk whose text buf holds, 0: free */
+} slot;
+
+typedef struct {
 	const vsx_map *m;
 	const axis_text *at;
 	char sep;
-	size_t g0, g1;
-	char *buf;
-	size_t len;
-} chunk;
+	size_t nchunks, next, written;
+	int nslots;
+	slot s[RING];
+	pthread_mutex_t mu;
+	pthread_cond_t cv;
+} pipeline;
 
 static int axis_text_init(axis_text *at, const vsx_axis *a)
 {
@@ -38,32 +49,26 @@ static int axis_text_init(axis_text *at, const vsx_axis *a)
 	return 0;
 }
 
-static void *format_chunk(void *arg)
+static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 {
-	chunk *c = arg;
-	const vsx_map *m = c->m;
+	const vsx_map *m = p->m;
 	int na = m->naxes, idx[VSX_MAP_MAX_AXES];
-	size_t row_max = (size_t)(na + 2) * (VSX_NUM_BUF + 1) + 1;
-	c->buf = malloc(row_max * (c->g1 - c->g0));
-	c->len = 0;
-	if (!c->buf)
-		return NULL;
-	char *o = c->buf, dd[VSX_NUM_BUF];
+	char *start = o, dd[VSX_NUM_BUF];
 	double last_dd = NAN;
 	int dd_len = 0;
-	for (size_t g = c->g0; g < c->g1; g++) {
+	for (size_t g = g0; g < g1; g++) {
 		size_t rest = g;
 		for (int a = na - 1; a >= 0; a--) {
 			idx[a] = (int)(rest % (size_t)m->axis[a].n);
 			rest /= (size_t)m->axis[a].n;
 		}
 		for (int a = 0; a < na; a++) {
-			memcpy(o, c->at[a].s[idx[a]], c->at[a].len[idx[a]]);
-			o += c->at[a].len[idx[a]];
-			*o++ = c->sep;
+			memcpy(o, p->at[a].s[idx[a]], p->at[a].len[idx[a]]);
+			o += p->at[a].len[idx[a]];
+			*o++ = p->sep;
 		}
 		o += vsx_fmt_double(o, m->p_avg[g]);
-		*o++ = c->sep;
+		*o++ = p->sep;
 		if (!(m->p_dd[g] == last_dd)) {
 			last_dd = m->p_dd[g];
 			dd_len = vsx_fmt_double(dd, last_dd);
@@ -72,39 +77,85 @@ static void *format_chunk(void *arg)
 		o += dd_len;
 		*o++ = '\n';
 	}
-	c->len = (size_t)(o - c->buf);
+	return (size_t)(o - start);
+}
+
+/* a formatter: takes the next chunk, waits for its slot to be written
+ * out, fills it */
+static void *formatter(void *arg)
+{
+	pipeline *p = arg;
+	pthread_mutex_lock(&p->mu);
+	while (p->next < p->nchunks) {
+		size_t k = p->next++;
+		slot *sl = &p->s[k % (size_t)p->nslots];
+		while (k >= p->written + (size_t)p->nslots)
+			pthread_cond_wait(&p->cv, &p->mu);
+		pthread_mutex_unlock(&p->mu);
+		size_t g0 = k * CHUNK, g1 = g0 + CHUNK < p->m->npoints ? g0 + CHUNK : p->m->npoints;
+		size_t len = format_rows(p, g0, g1, sl->buf);
+		pthread_mutex_lock(&p->mu);
+		sl->len = len;
+		sl->ready = k + 1;
+		pthread_cond_broadcast(&p->cv);
+	}
+	pthread_mutex_unlock(&p->mu);
 	return NULL;
 }
 
 static int write_rows(table *t, const vsx_map *m, const axis_text *at, int threads)
 {
-	chunk c[MAX_THREADS];
+	pipeline p;
+	memset(&p, 0, sizeof p);
+	p.m = m;
+	p.at = at;
+	p.sep = t->csv ? ',' : '\t';
+	p.nchunks = (m->npoints + CHUNK - 1) / CHUNK;
+	p.nslots = 2 * threads;
+	if ((size_t)p.nslots > p.nchunks)
+		p.nslots = (int)p.nchunks;
+	pthread_mutex_init(&p.mu, NULL);
+	pthread_cond_init(&p.cv, NULL);
+	size_t row_max = (size_t)(m->naxes + 2) * (VSX_NUM_BUF + 1) + 1;
+	int st = CLI_OK, nbuf = p.nslots;
+	for (int k = 0; k < nbuf; k++)
+		if (!(p.s[k].buf = malloc(row_max * CHUNK))) {
+			st = cli_error("map: out of memory");
+			goto out;
+		}
 	pthread_t tid[MAX_THREADS];
-	int st = CLI_OK;
-	for (size_t g = 0; g < m->npoints && st == CLI_OK;) {
-		int n = 0;
-		for (; n < threads && g < m->npoints; n++, g += CHUNK) {
-			c[n] = (chunk){ m, at, t->csv ? ',' : '\t', g,
-					g + CHUNK < m->npoints ? g + CHUNK : m->npoints, NULL, 0 };
+	int started = 0;
+	for (; started < threads; started++)
+		if (pthread_create(&tid[started], NULL, formatter, &p))
+			break;
+	if (!started) /* no thread: format here, one chunk at a time */
+		p.nslots = 1;
+	for (size_t k = 0; k < p.nchunks; k++) {
+		slot *sl = &p.s[k % (size_t)p.nslots];
+		if (!started) {
+			size_t g0 = k * CHUNK, g1 = g0 + CHUNK < m->npoints ? g0 + CHUNK : m->npoints;
+			sl->len = format_rows(&p, g0, g1, sl->buf);
+			p.next = k + 1;
+		} else {
+			pthread_mutex_lock(&p.mu);
+			while (sl->ready != k + 1)
+				pthread_cond_wait(&p.cv, &p.mu);
+			pthread_mutex_unlock(&p.mu);
 		}
-		int started[MAX_THREADS] = { 0 };
-		for (int k = 1; k < n; k++)
-			started[k] = pthread_create(&tid[k], NULL, format_chunk, &c[k]) == 0;
-		format_chunk(&c[0]);
-		for (int k = 1; k < n; k++) {
-			if (started[k])
-				pthread_join(tid[k], NULL);
-			else
-				format_chunk(&c[k]);
-		}
-		for (int k = 0; k < n; k++) {
-			if (!c[k].buf)
-				st = cli_error("map: out of memory");
-			else if (st == CLI_OK)
-				table_write(t, c[k].buf, c[k].len);
-			free(c[k].buf);
-		}
+		table_write(t, sl->buf, sl->len);
+		pthread_mutex_lock(&p.mu);
+		sl->ready = 0;
+		p.written = k + 1;
+		pthread_cond_broadcast(&p.cv);
+		pthread_mutex_unlock(&p.mu);
 	}
+	for (int k = 0; k < started; k++)
+		pthread_join(tid[k], NULL);
+out:
+	for (int k = 0; k < nbuf; k++)
+		free(p.s[k].buf);
+	pthread_mutex_destroy(&p.mu);
+	pthread_cond_destroy(&p.cv);
 	return st;
 }
 

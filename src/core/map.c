@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "vsx/map.h"
+#include "vsx/mem.h"
 #include "vsx/num.h"
 #include "vsx/power.h"
 #include "vsx/traj.h"
@@ -213,8 +214,8 @@ static void *work(void *arg)
 
 void vsx_map_free(vsx_map *m)
 {
-	free(m->p_avg);
-	free(m->p_dd);
+	vsx_mem_free_large(m->p_avg);
+	vsx_mem_free_large(m->p_dd);
 	m->p_avg = m->p_dd = NULL;
 }
 
@@ -259,8 +260,8 @@ int vsx_map_run(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int na
 	/* the trajectory and the sampling it needs: for sine the largest
 	 * amplitude of the grid needs the most samples */
 	vsx_traj *shape = malloc(sizeof *shape);
-	m->p_avg = malloc(sizeof(double) * m->npoints);
-	m->p_dd = malloc(sizeof(double) * m->npoints);
+	m->p_avg = vsx_mem_alloc_large(sizeof(double) * m->npoints);
+	m->p_dd = vsx_mem_alloc_large(sizeof(double) * m->npoints);
 	worker *wk = calloc((size_t)nthreads, sizeof *wk);
 	pthread_t *tid = calloc((size_t)nthreads, sizeof *tid);
 	if (!shape || !m->p_avg || !m->p_dd || !wk || !tid) {
