@@ -36,7 +36,7 @@ static void compute_layout(const app *a, layout *l)
 	l->pane_col = l->left ? LEFT_W + 1 : 0;
 	l->pane_w = a->cols - l->pane_col;
 	l->pane_h = l->tour_row - l->pane_row;
-	l->npanes_x = l->pane_w >= 150 ? 2 : 1;
+	l->npanes_x = l->pane_w >= 116 ? 2 : 1;
 	l->npanes_y = l->npanes_x == 2 && l->pane_h >= 44 ? 2 : 1;
 }
 
