@@ -178,6 +178,21 @@ static void fmt_pow(char *b, size_t n, int m, int d, int sci)
 		snprintf(b, n, "%de%d", m, d);
 }
 
+static int mod(int a, int k)
+{
+	int m = a % k;
+	return m < 0 ? m + k : m;
+}
+
+/* decades d0..d1 within lo..hi whose exponent is r modulo k */
+static int count_decades(int d0, int d1, double lo, double hi, int k, int r)
+{
+	int nl = 0;
+	for (int d = d0; d <= d1; d++)
+		nl += in_range(p10(d), lo, hi) && mod(d - r, k) == 0;
+	return nl;
+}
+
 int vsx_ticks_log(double lo, double hi, int maxn, vsx_tick *t, int cap)
 {
 	if (!t || cap <= 0 || !(lo > 0) || !isfinite(lo) || !isfinite(hi) || !(hi > lo))
@@ -188,20 +203,26 @@ int vsx_ticks_log(double lo, double hi, int maxn, vsx_tick *t, int cap)
 	int ndec = 0;
 	for (int d = d0; d <= d1; d++)
 		ndec += in_range(p10(d), lo, hi);
-	/* label every k-th decade, at exponents divisible by k */
+	/* label every k-th decade, the smallest k whose exponents divisible
+	 * by k fit; then the residue r of k that labels most decades (on a
+	 * short axis 0.001 and 100 rather than 1 alone), 0 on a tie */
 	static const int ks[] = { 1, 2, 3, 5, 10, 20, 25, 50, 100, 200, 500 };
-	int k = 1;
+	int k = 1, r = 0;
 	for (size_t i = 0; i < sizeof ks / sizeof *ks; i++) {
 		k = ks[i];
-		int nl = 0;
-		for (int d = d0; d <= d1; d++)
-			nl += in_range(p10(d), lo, hi) && d % k == 0;
-		if (nl <= maxn)
+		if (count_decades(d0, d1, lo, hi, k, 0) <= maxn)
 			break;
+	}
+	for (int rr = 1, best = count_decades(d0, d1, lo, hi, k, 0); rr < k && rr <= d1 - d0; rr++) {
+		int nl = count_decades(d0, d1, lo, hi, k, rr);
+		if (nl > best && nl <= maxn) {
+			best = nl;
+			r = rr;
+		}
 	}
 	int minors = d1 - d0 <= 12, sci = 0;
 	for (int d = d0; d <= d1; d++)
-		if (in_range(p10(d), lo, hi) && d % k == 0 && (d < -3 || d > 4))
+		if (in_range(p10(d), lo, hi) && mod(d - r, k) == 0 && (d < -3 || d > 4))
 			sci = 1;
 	/* a range of under two decades: 2 and 5 labelled too */
 	int promote = 0;
@@ -221,7 +242,7 @@ int vsx_ticks_log(double lo, double hi, int maxn, vsx_tick *t, int cap)
 			double v = scaled(1, m, d);
 			if (!in_range(v, lo, hi) || (m > 1 && !minors))
 				continue;
-			int lab = (m == 1 && d % k == 0) || (promote && (m == 1 || m == 2 || m == 5));
+			int lab = (m == 1 && mod(d - r, k) == 0) || (promote && (m == 1 || m == 2 || m == 5));
 			if (!lab && ndec > cap)
 				continue; /* too many decades: the labelled ones only */
 			vsx_tick *q = &t[n++];

@@ -144,6 +144,19 @@ static void test_ticks_log(void **state)
 			nl++;
 		}
 	assert_int_equal(nl, 3);
+	/* 1e-3 .. 1e4 (8 decades) with room for 2 labels: every fifth
+	 * decade, and of the two residues the one labelling two of them
+	 * (1e-3 and 1e2), not exponents divisible by 5 (only 1) */
+	n = vsx_ticks_log(1e-3, 1e4, 2, t, 256);
+	nl = 0;
+	const char *want2[] = { "0.001", "100" };
+	for (int i = 0; i < n; i++)
+		if (t[i].label[0]) {
+			assert_true(nl < 2);
+			assert_string_equal(t[i].label, want2[nl]);
+			nl++;
+		}
+	assert_int_equal(nl, 2);
 	/* under two decades: 2 and 5 labelled too */
 	n = vsx_ticks_log(0.3, 5, 6, t, 256);
 	assert_int_equal(n, 12); /* 0.3 .. 0.9, 1 .. 5 */
