@@ -17,6 +17,8 @@ typedef struct {
 	int color;           /* 0: monochrome (series told apart by glyph/legend) */
 	int ylabel_cols;     /* at least this wide a y tick label column (aligns
 				stacked plots); 0: as the labels need */
+	int no_legend;       /* 1: labelled series keep their glyphs, but the
+				legend is left to a plot stacked above */
 } vsx_plot_spec;
 
 typedef struct vsx_plot vsx_plot;

@@ -56,6 +56,7 @@ struct vsx_plot {
 	double xmin, xmax, ymin, ymax; /* as specified, NAN: from the data */
 	int xlog, ylog, mode, color;
 	int ylabel_cols;
+	int no_legend;
 	pl_item *items; /* in the order added */
 	int nitems, capitems;
 	pl_mark *marks;

@@ -174,7 +174,7 @@ void pl_layout_compute(const vsx_plot *p, pl_layout *L)
 	int avail = R - 2;
 	int xt = avail - 1 >= 2;
 	avail -= xt;
-	int leg = pl_legend_rows(p, 0, C);
+	int leg = p->no_legend ? 0 : pl_legend_rows(p, 0, C);
 	if (leg > LEGEND_MAX_ROWS)
 		leg = LEGEND_MAX_ROWS;
 	if (leg > avail - 3)

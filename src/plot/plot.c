@@ -61,6 +61,7 @@ vsx_plot *vsx_plot_alloc(int cols, int rows, const vsx_plot_spec *spec)
 		}
 		p->xlog = spec->xlog != 0;
 		p->ylabel_cols = spec->ylabel_cols > 0 ? spec->ylabel_cols : 0;
+		p->no_legend = spec->no_legend != 0;
 		p->ylog = spec->ylog != 0;
 		p->xmin = spec->xmin;
 		p->xmax = spec->xmax;

@@ -113,7 +113,7 @@ void vsx_view_map(const vsx_view *a, const vsx_map *m, const char *status, vsx_g
 	snprintf(xl, sizeof xl, "%s [%s]", xk, xi->unit);
 	snprintf(yl, sizeof yl, "%s [%s]", yk, yi->unit);
 	vsx_plot_spec s = { title, xl, yl, xi->lo, xi->hi, yi->lo, yi->hi, 0, 0,
-			    a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII, a->color, 0 };
+			    a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII, a->color, 0, 0 };
 	vsx_plot *pl = vsx_plot_alloc(g->cols, g->rows - 1, &s);
 	if (!pl)
 		return;

@@ -77,7 +77,7 @@ void vsx_view_power(const vsx_view *a, vsx_grid *g)
 	int mode = a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII;
 	int h1 = g->rows >= 14 ? g->rows / 2 : g->rows;
 	vsx_plot_spec s = { "P_avg over frequency", "f [Hz]", "W", c.f[0], c.f[n - 1], NAN, NAN,
-			    1, 1, mode, a->color, 5 };
+			    1, 1, mode, a->color, 5, 0 };
 	vsx_plot *p1 = vsx_plot_alloc(g->cols, h1, &s);
 	if (!p1)
 		return;
@@ -91,7 +91,7 @@ void vsx_view_power(const vsx_view *a, vsx_grid *g)
 	char title[64], xl[64];
 	snprintf(title, sizeof title, "P_avg over %s at %.4g Hz", sl->pi->name, a->p->freq_hz);
 	snprintf(xl, sizeof xl, "%s [%s]", sl->pi->name, sl->pi->unit);
-	vsx_plot_spec s2 = { title, xl, "W", sl->lo, sl->hi, NAN, NAN, 0, 1, mode, a->color, 5 };
+	vsx_plot_spec s2 = { title, xl, "W", sl->lo, sl->hi, NAN, NAN, 0, 1, mode, a->color, 5, 0 };
 	vsx_plot *p2 = vsx_plot_alloc(g->cols, g->rows - h1, &s2);
 	if (!p2)
 		return;

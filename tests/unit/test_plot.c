@@ -181,7 +181,7 @@ static void test_ticks_log(void **state)
 
 static vsx_plot_spec spec(int mode)
 {
-	vsx_plot_spec s = { NULL, NULL, NULL, NAN, NAN, NAN, NAN, 0, 0, mode, 0, 0 };
+	vsx_plot_spec s = { NULL, NULL, NULL, NAN, NAN, NAN, NAN, 0, 0, mode, 0, 0, 0 };
 	return s;
 }
 
@@ -407,12 +407,48 @@ static void test_heat(void **state)
 	vsx_plot_free(p);
 }
 
+/* no_legend: the series keep their glyphs (the legend is a plot's
+ * above), the legend's row goes to the data */
+static void test_no_legend(void **state)
+{
+	(void)state;
+	char buf[1024];
+	double x[] = { 0.1, 1, 10 }, y1[] = { 0, 1, 2 }, y2[] = { 2, 1, 0 };
+	int h[2], c, r, w;
+	for (int nl = 0; nl < 2; nl++) {
+		vsx_plot_spec s = { "phase", "f [Hz]", "deg", 0.1, 10, NAN, NAN, 1, 0,
+				    VSX_CANVAS_ASCII, 0, 0, nl };
+		vsx_plot *p = vsx_plot_alloc(60, 12, &s);
+		assert_non_null(p);
+		vsx_plot_series(p, 3, x, y1, VSX_COL_RED, "a");
+		vsx_plot_series(p, 3, x, y2, VSX_COL_BLUE, "b");
+		assert_int_equal(vsx_plot_area(p, &c, &r, &w, &h[nl]), 1);
+		vsx_grid g;
+		assert_int_equal(vsx_grid_alloc(&g, 60, 12), 0);
+		vsx_plot_render(p, &g, 0, 0);
+		int legend = 0, found_o = 0, found_x = 0;
+		for (int rr = 0; rr < 12; rr++) {
+			row_text(&g, rr, buf, sizeof buf);
+			legend += strstr(buf, "-o- a") != NULL;
+			for (int k = c; k < c + w; k++) {
+				found_o += rr >= r && rr < r + h[nl] && !strcmp(cell(&g, k, rr), "o");
+				found_x += rr >= r && rr < r + h[nl] && !strcmp(cell(&g, k, rr), "x");
+			}
+		}
+		assert_int_equal(legend, !nl);
+		assert_true(found_o >= 1 && found_x >= 1);
+		vsx_grid_free(&g);
+		vsx_plot_free(p);
+	}
+	assert_int_equal(h[1], h[0] + 1);
+}
+
 static void test_frame_legend(void **state)
 {
 	(void)state;
 	char buf[1024];
 	vsx_plot_spec s = { "Title", "f [Hz]", "|G| [dB]", 0.1, 10, NAN, NAN, 1, 0,
-			    VSX_CANVAS_ASCII, 1, 0 };
+			    VSX_CANVAS_ASCII, 1, 0, 0 };
 	vsx_plot *p = vsx_plot_alloc(60, 20, &s);
 	double x[] = { 0.1, 1, 10 }, y1[] = { 0, 1, 2 }, y2[] = { 2, 1, 0 };
 	vsx_plot_series(p, 3, x, y1, VSX_COL_RED, "a");
@@ -499,7 +535,7 @@ static void test_frame_legend(void **state)
 static vsx_plot *busy_plot(int cols, int rows, int mode)
 {
 	vsx_plot_spec s = { "A title that is rather long", "f [Hz]", "|q_o/tau_i| [dB]", NAN, NAN,
-			    NAN, NAN, 1, 0, mode, 1, 0 };
+			    NAN, NAN, 1, 0, mode, 1, 0, 0 };
 	vsx_plot *p = vsx_plot_alloc(cols, rows, &s);
 	assert_non_null(p);
 	double x[40], y[40], y2[40];
@@ -641,7 +677,7 @@ int main(void)
 		cmocka_unit_test(test_ticks_linear), cmocka_unit_test(test_ticks_round_out),
 		cmocka_unit_test(test_ticks_log),    cmocka_unit_test(test_autoscale),
 		cmocka_unit_test(test_inf_and_nan),  cmocka_unit_test(test_heat),
-		cmocka_unit_test(test_frame_legend), cmocka_unit_test(test_tiny_sizes),
+		cmocka_unit_test(test_frame_legend), cmocka_unit_test(test_no_legend), cmocka_unit_test(test_tiny_sizes),
 		cmocka_unit_test(test_offsets_and_big), cmocka_unit_test(test_bad_input),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
