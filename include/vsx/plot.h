@@ -30,7 +30,10 @@ void vsx_plot_free(vsx_plot *p);
 /* A polyline; NAN breaks it, +-inf is drawn to the frame's edge. */
 void vsx_plot_series(vsx_plot *p, int n, const double *x, const double *y, int color,
 		     const char *label);
-/* Vertical/horizontal marker lines (cursor, f_n, f_a, a level). */
+/* Vertical/horizontal marker lines (cursor, f_n, f_a, a level). A
+ * labelled line gets a capital tag, in the order added; at NAN it is
+ * neither drawn nor in the legend but keeps its tag, so that the other
+ * lines' tags do not change when one comes and goes. */
 void vsx_plot_vline(vsx_plot *p, double x, int color, const char *label);
 void vsx_plot_hline(vsx_plot *p, double y, int color, const char *label);
 /* A marker character at a data point (e.g. "+" or "o"). */

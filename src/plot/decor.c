@@ -171,7 +171,7 @@ void pl_draw_legend(const pl_ctx *c, const vsx_plot *p, const pl_layout *L)
 	int row = 0, x = start, first = 1;
 	for (int i = 0; i < p->nitems; i++) {
 		const pl_item *it = &p->items[i];
-		if (!it->label)
+		if (!pl_in_legend(p, i))
 			continue;
 		char sample[32];
 		pl_item_sample(p, i, sample, sizeof sample);

@@ -100,6 +100,8 @@ int pl_series_markers(const vsx_plot *p);
 /* legend sample of item i for the mode, and its width */
 const char *pl_item_sample(const vsx_plot *p, int i, char *buf, size_t n);
 /* legend rows needed at width cols starting at column start */
+/* labelled, and for a marker line placed (a NAN line keeps its tag) */
+int pl_in_legend(const vsx_plot *p, int i);
 int pl_legend_rows(const vsx_plot *p, int start, int cols);
 
 /* ---- drawing (render.c, decor.c) ---- */

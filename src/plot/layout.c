@@ -73,11 +73,17 @@ static int entry_width(const vsx_plot *p, int i)
 	       vsx_utf8_cols(p->items[i].label);
 }
 
+int pl_in_legend(const vsx_plot *p, int i)
+{
+	const pl_item *it = &p->items[i];
+	return it->label && !(it->kind != PL_SERIES && isnan(it->v));
+}
+
 int pl_legend_rows(const vsx_plot *p, int start, int cols)
 {
 	int rows = 0, x = start;
 	for (int i = 0; i < p->nitems; i++) {
-		if (!p->items[i].label)
+		if (!pl_in_legend(p, i))
 			continue;
 		int w = entry_width(p, i);
 		if (rows && x + LEGEND_GAP + w <= cols) {

@@ -72,13 +72,13 @@ void vsx_view_bode(const vsx_view *a, vsx_grid *g)
 	vsx_plot_series(pm, n, f, mo, VSX_COL_CYAN, lo);
 	if (b.has_qi)
 		vsx_plot_series(pm, n, f, mi, VSX_COL_YELLOW, "q_i/tau_i");
+	/* always the four lines, NAN where one does not exist (a rigid-body
+	 * mode at 0 Hz, no second mode, no q_i): A to D keep their meaning */
 	vsx_plot_vline(pm, a->p->freq_hz, VSX_COL_GREEN, "f");
-	if (isfinite(md->f_n1) && md->f_n1 > 0)
-		vsx_plot_vline(pm, md->f_n1, VSX_COL_RED, isfinite(md->f_n2) ? "f_n1" : "f_n");
-	if (isfinite(md->f_n2))
-		vsx_plot_vline(pm, md->f_n2, VSX_COL_RED, "f_n2");
-	if (isfinite(md->f_a))
-		vsx_plot_vline(pm, md->f_a, VSX_COL_MAGENTA, "f_a");
+	vsx_plot_vline(pm, isfinite(md->f_n1) && md->f_n1 > 0 ? md->f_n1 : NAN, VSX_COL_RED,
+		       isfinite(md->f_n2) ? "f_n1" : "f_n");
+	vsx_plot_vline(pm, isfinite(md->f_n2) ? md->f_n2 : NAN, VSX_COL_RED, "f_n2");
+	vsx_plot_vline(pm, isfinite(md->f_a) ? md->f_a : NAN, VSX_COL_MAGENTA, "f_a");
 	vsx_plot_render(pm, g, 0, 0);
 	vsx_plot_free(pm);
 	if (hmag == g->rows)

@@ -443,6 +443,44 @@ static void test_no_legend(void **state)
 	assert_int_equal(h[1], h[0] + 1);
 }
 
+/* a NAN marker line keeps its tag letter but is neither drawn nor in
+ * the legend: the next line is still C */
+static void test_nan_vline_keeps_tag(void **state)
+{
+	(void)state;
+	char buf[1024];
+	vsx_plot_spec s = { NULL, "f [Hz]", NULL, 0.1, 10, 0, 1, 1, 0, VSX_CANVAS_ASCII, 0, 0, 0 };
+	vsx_plot *p = vsx_plot_alloc(60, 12, &s);
+	assert_non_null(p);
+	double x[] = { 0.1, 10 }, y[] = { 0.5, 0.5 };
+	vsx_plot_series(p, 2, x, y, 0, "a");
+	vsx_plot_vline(p, 0.3, 0, "one");
+	vsx_plot_vline(p, NAN, 0, "two");
+	vsx_plot_vline(p, 3, 0, "three");
+	int c, r, w, h;
+	assert_int_equal(vsx_plot_area(p, &c, &r, &w, &h), 1);
+	vsx_grid g;
+	assert_int_equal(vsx_grid_alloc(&g, 60, 12), 0);
+	vsx_plot_render(p, &g, 0, 0);
+	row_text(&g, r - 1, buf, sizeof buf);
+	assert_non_null(strchr(buf, 'A'));
+	assert_null(strchr(buf, 'B'));
+	assert_non_null(strchr(buf, 'C'));
+	/* C above x = 3 */
+	int col = c + (int)lround((log10(3) + 1) / 2 * (w - 1));
+	assert_string_equal(cell(&g, col, r - 1), "C");
+	int legend = -1;
+	for (int rr = r + h; rr < 12; rr++)
+		if (strstr(row_text(&g, rr, buf, sizeof buf), "A: one"))
+			legend = rr;
+	assert_true(legend > 0);
+	row_text(&g, legend, buf, sizeof buf);
+	assert_non_null(strstr(buf, "C: three"));
+	assert_null(strstr(buf, "two"));
+	vsx_grid_free(&g);
+	vsx_plot_free(p);
+}
+
 static void test_frame_legend(void **state)
 {
 	(void)state;
@@ -677,7 +715,8 @@ int main(void)
 		cmocka_unit_test(test_ticks_linear), cmocka_unit_test(test_ticks_round_out),
 		cmocka_unit_test(test_ticks_log),    cmocka_unit_test(test_autoscale),
 		cmocka_unit_test(test_inf_and_nan),  cmocka_unit_test(test_heat),
-		cmocka_unit_test(test_frame_legend), cmocka_unit_test(test_no_legend), cmocka_unit_test(test_tiny_sizes),
+		cmocka_unit_test(test_frame_legend), cmocka_unit_test(test_no_legend),
+		cmocka_unit_test(test_nan_vline_keeps_tag), cmocka_unit_test(test_tiny_sizes),
 		cmocka_unit_test(test_offsets_and_big), cmocka_unit_test(test_bad_input),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
