@@ -8,10 +8,6 @@
 #include "tui.h"
 #include "vsx/preset.h"
 
-#ifndef VSX_DATADIR
-#define VSX_DATADIR "/usr/local/share/vsx"
-#endif
-
 static int cmp(const void *x, const void *y)
 {
 	const preset_entry *a = x, *b = y;
@@ -64,10 +60,10 @@ int open_scan(app *a)
 	a->npresets = a->open_sel = a->open_top = 0;
 	if (!app_preset_dir(dir, sizeof dir))
 		scan_dir(a, dir, "", &cap);
+	/* the first shipped folder that has any */
 	int user = a->npresets;
-	scan_dir(a, "presets", "presets/", &cap);
-	if (a->npresets == user)
-		scan_dir(a, VSX_DATADIR "/presets", "", &cap);
+	for (int i = 0; i < NSHIPPED_DIRS && a->npresets == user; i++)
+		scan_dir(a, shipped_dirs[i], i ? "" : "presets/", &cap);
 	qsort(a->presets, (size_t)a->npresets, sizeof a->presets[0], cmp);
 	return a->npresets;
 }

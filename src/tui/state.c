@@ -1,9 +1,7 @@
-#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "tui.h"
 
@@ -85,34 +83,3 @@ void app_status(app *a, const char *fmt, ...)
 	va_end(ap);
 }
 
-static int mkdirs(char *path)
-{
-	for (char *s = path + 1; *s; s++) {
-		if (*s != '/')
-			continue;
-		*s = '\0';
-		int r = mkdir(path, 0777);
-		*s = '/';
-		if (r && errno != EEXIST)
-			return -1;
-	}
-	if (mkdir(path, 0777) && errno != EEXIST)
-		return -1;
-	return 0;
-}
-
-int app_preset_dir(char *buf, size_t len)
-{
-	const char *x = getenv("XDG_CONFIG_HOME");
-	const char *home = getenv("HOME");
-	int n;
-	if (x && x[0] == '/')
-		n = snprintf(buf, len, "%s/vsx/presets", x);
-	else if (home && home[0])
-		n = snprintf(buf, len, "%s/.config/vsx/presets", home);
-	else
-		return -1;
-	if (n < 0 || (size_t)n >= len)
-		return -1;
-	return mkdirs(buf);
-}

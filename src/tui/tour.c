@@ -7,10 +7,6 @@
 #include "tui.h"
 #include "vsx/preset.h"
 
-#ifndef VSX_DATADIR
-#define VSX_DATADIR "/usr/local/share/vsx"
-#endif
-
 typedef struct {
 	const char *preset;  /* in presets/ */
 	const char *set;     /* extra KEY=VALUE, ";"-separated, or NULL */
@@ -97,14 +93,10 @@ static int load(app *a, const step *s)
 	vsx_params p;
 	vsx_err e;
 	vsx_params_default(&p);
-	snprintf(path, sizeof path, "presets/%s.preset", s->preset);
-	if (vsx_preset_read(path, &p, NULL, NULL, &e)) {
-		snprintf(path, sizeof path, "%s/presets/%s.preset", VSX_DATADIR, s->preset);
-		vsx_params_default(&p);
-		if (vsx_preset_read(path, &p, NULL, NULL, &e)) {
-			app_status(a, "tour: cannot read %s.preset", s->preset);
-			return -1;
-		}
+	if (shipped_preset_path(s->preset, path, sizeof path) ||
+	    vsx_preset_read(path, &p, NULL, NULL, &e)) {
+		app_status(a, "tour: cannot read %s.preset", s->preset);
+		return -1;
 	}
 	if (s->set) {
 		char buf[200];

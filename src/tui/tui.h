@@ -102,7 +102,12 @@ int app_undo(app *a);
 int app_set(app *a, const vsx_param_info *pi, double v); /* validated; 0 ok */
 double app_get(const app *a, int slider);
 void app_status(app *a, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* places.c */
 int app_preset_dir(char *buf, size_t len);   /* $XDG_CONFIG_HOME/vsx/presets */
+#define NSHIPPED_DIRS 2
+extern const char *const shipped_dirs[NSHIPPED_DIRS]; /* presets/, then the installed */
+int shipped_preset_path(const char *name, char *buf, size_t len); /* 0: found */
 
 /* blit.c */
 void blit_init_colors(app *a);
