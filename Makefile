@@ -70,7 +70,7 @@ $(B)/libvsxcore.a: $(CORE_OBJ)
 $(B)/vsx: $(CLI_OBJ) $(TUI_OBJ) $(B)/libvsxcore.a $(SAN_OBJ)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) $(TUI_OBJ) $(SAN_OBJ) $(B)/libvsxcore.a $(TUI_LIBS) $(LDLIBS)
 
-$(B)/tests/%: tests/unit/%.c $(B)/libvsxcore.a $(SAN_OBJ)
+$(B)/tests/%: tests/unit/%.c tests/unit/check.h $(B)/libvsxcore.a $(SAN_OBJ)
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(shell $(PKG_CONFIG) --cflags cmocka) -o $@ $< $(SAN_OBJ) \
 		$(B)/libvsxcore.a $(shell $(PKG_CONFIG) --libs cmocka) $(LDLIBS)

@@ -26,7 +26,7 @@ for t in "$@"; do
 done
 for t in tests/cli/*.sh tests/tui/*.sh; do
 	[ -e "$t" ] || continue
-	case $(basename "$t") in lib*) continue ;; esac
+	# lib.sh, run by itself, tests its own helpers
 	dir=$(basename "$(dirname "$t")")
 	run "$dir/$(basename "$t" .sh)" sh "$t" "$B/vsx"
 done

@@ -2,45 +2,19 @@
 #     . tests/cli/lib.sh
 # Each test script gets the vsx binary as $1 and runs from the repo root.
 # It prints one FAIL line per failed check and exits non-zero on failure.
-# Run by itself (make check runs every tests/cli/*.sh), this file tests
-# its own helpers: that they catch what they are meant to catch.
+# Run by itself (make check runs it as cli/lib), this file tests its own
+# helpers: that they catch what they are meant to catch.
 
-VSX=${1:-}
-if [ -z "$VSX" ]; then
-	echo "usage: sh $0 VSX_BINARY" >&2
-	exit 2
-fi
-case $VSX in
-/*) ;;
-*) VSX=$(pwd)/$VSX ;;
-esac
-if [ ! -x "$VSX" ]; then
-	echo "$0: no executable vsx at $VSX" >&2
-	exit 2
-fi
+. tests/common.sh
 T=$(mktemp -d "${TMPDIR:-/tmp}/vsx-cli.XXXXXX") || exit 2
 trap 'rm -rf "$T"' EXIT
 trap 'exit 130' INT TERM
-NCHECK=0
-NFAIL=0
 LAST=
 
 # the Table 2 defaults (the built-in preset), and G = m_o g l
 I_O=0.93
 I_I=1.15
 G_DEF=$(awk 'BEGIN { printf "%.17g", 6.81 * 9.81 * 0.35 }')
-
-fail() {
-	NFAIL=$((NFAIL + 1))
-	echo "FAIL: $*"
-}
-
-# finish: last line of every script
-finish() {
-	echo "$(basename "$0" .sh): $NCHECK checks, $NFAIL failed"
-	[ "$NFAIL" -eq 0 ]
-	exit $?
-}
 
 # run ARGS...: vsx ARGS >$T/out 2>$T/err, status in RC
 run() {
@@ -268,15 +242,6 @@ nth() {
 # --- run directly: the helpers' own test ----------------------------------------
 case $0 in
 */lib.sh | lib.sh)
-	# expect_fails N DESC COMMAND...: COMMAND (a helper) records N failures
-	expect_fails() {
-		x_n=$1
-		x_desc=$2
-		shift 2
-		x_got=$(NFAIL=0; "$@" >/dev/null; echo "$NFAIL")
-		NCHECK=$((NCHECK + 1))
-		[ "$x_got" = "$x_n" ] || { NFAIL=$((NFAIL + 1)); echo "FAIL: lib.sh: $x_desc: $x_got failures, want $x_n"; }
-	}
 	expect_fails 0 "near: equal within the tolerance" near t 1 1.000001 1e-5
 	expect_fails 1 "near: beyond the relative tolerance" near t 1 1.0001 1e-5
 	expect_fails 0 "near: within the absolute tolerance" near t 0 1e-9 0 1e-8

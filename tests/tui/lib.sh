@@ -9,21 +9,10 @@
 # the environment cleared: PATH, HOME and XDG_CONFIG_HOME (both in a
 # temporary folder) and what the case sets (LANG, TERM). Screens are read
 # with capture-pane and polled until the expected text appears.
-# Run by itself, this file tests its own helpers.
+# Run by itself (make check runs it as tui/lib), this file tests its own
+# helpers.
 
-VSX=${1:-}
-if [ -z "$VSX" ]; then
-	echo "usage: sh $0 VSX_BINARY" >&2
-	exit 2
-fi
-case $VSX in
-/*) ;;
-*) VSX=$(pwd)/$VSX ;;
-esac
-if [ ! -x "$VSX" ]; then
-	echo "$0: no executable vsx at $VSX" >&2
-	exit 2
-fi
+. tests/common.sh
 if ! command -v tmux >/dev/null 2>&1; then
 	echo "FAIL: tmux is not installed (scripts/deps.sh test installs it)"
 	exit 1
@@ -36,8 +25,6 @@ HOME=$T/home
 XDG_CONFIG_HOME=$T/config
 export HOME XDG_CONFIG_HOME
 mkdir -p "$HOME" "$XDG_CONFIG_HOME"
-NCHECK=0
-NFAIL=0
 # seconds a wait gives the screen before it fails (more for slow builds)
 POLL_ALL=${VSX_TUI_POLL:-5}
 POLL=$POLL_ALL
@@ -72,18 +59,6 @@ if ! tm start-server; then
 	exit 1
 fi
 SOCK_PATH=$(tm display-message -p '#{socket_path}' 2>/dev/null)
-
-fail() {
-	NFAIL=$((NFAIL + 1))
-	echo "FAIL: $*"
-}
-
-# finish: last line of every script
-finish() {
-	echo "$(basename "$0" .sh): $NCHECK checks, $NFAIL failed"
-	[ "$NFAIL" -eq 0 ]
-	exit $?
-}
 
 # dump: the last screen read, indented
 dump() {
@@ -409,15 +384,6 @@ report_val() {
 # --- run directly: the helpers' own test ------------------------------------
 case $0 in
 */lib.sh | lib.sh)
-	# expect_fails N DESC COMMAND...: COMMAND (a helper) records N failures
-	expect_fails() {
-		x_n=$1
-		x_desc=$2
-		shift 2
-		x_got=$(NFAIL=0; "$@" >/dev/null; echo "$NFAIL")
-		NCHECK=$((NCHECK + 1))
-		[ "$x_got" = "$x_n" ] || { NFAIL=$((NFAIL + 1)); echo "FAIL: lib.sh: $x_desc: $x_got failures, want $x_n"; }
-	}
 	POLL=1
 	start_sh fake 90x3 'printf " f_n1 0.4957 Hz  f_n2 1.689 Hz  f_a 1.414 Hz  u1 0.7769  u2 -1.592\n"
 printf " P_avg 323.04 W  P_dd 31.398 W  P_avg/P_dd 10.29  k_s,a 206.1  k_s,n 119.4 Nm/rad\n"

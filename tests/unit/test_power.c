@@ -17,26 +17,14 @@
 
 #include <cmocka.h>
 
+#include "check.h"
+
 #include "vsx/power.h"
 #include "vsx/traj.h"
 
 static const double TAU = 2 * M_PI;
 static const double DEG = M_PI / 180;
 static const double G0 = 6.81 * 9.81 * 0.35;
-
-static void close_rel(double got, double want, double rtol, const char *what)
-{
-	if (!(fabs(got - want) <= rtol * fabs(want)))
-		fail_msg("%s: got %.17g, want %.17g (rel err %.3g > %.3g)", what, got, want,
-			 fabs(got - want) / fabs(want), rtol);
-}
-
-static void close_abs(double got, double want, double atol, const char *what)
-{
-	if (!(fabs(got - want) <= atol))
-		fail_msg("%s: got %.17g, want %.17g (err %.3g > %.3g)", what, got, want,
-			 fabs(got - want), atol);
-}
 
 static vsx_params params(vsx_topology t)
 {

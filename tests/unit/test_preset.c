@@ -15,6 +15,8 @@
 
 #include <cmocka.h>
 
+#include "check.h"
+
 #include "vsx/preset.h"
 
 static char dir[64];
@@ -22,16 +24,13 @@ static char dir[64];
 static int setup(void **state)
 {
 	(void)state;
-	strcpy(dir, "/tmp/vsx-test-preset-XXXXXX");
-	return mkdtemp(dir) ? 0 : -1;
+	return test_dir_make(dir, sizeof dir, "preset");
 }
 
 static int teardown(void **state)
 {
 	(void)state;
-	char cmd[128];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-	return system(cmd) == 0 ? 0 : -1;
+	return test_dir_remove(dir);
 }
 
 static const char *path_of(const char *name)

@@ -15,6 +15,8 @@
 
 #include <cmocka.h>
 
+#include "check.h"
+
 #include "vsx/modes.h"
 #include "vsx/params.h"
 #include "vsx/tf.h"
@@ -106,20 +108,6 @@ static vsx_tf tf_of(const vsx_params *p, vsx_tf_which w)
 	vsx_model_from_params(p, &m);
 	assert_int_equal(vsx_tf_init(&tf, &m, w), VSX_OK);
 	return tf;
-}
-
-static void close_rel(double got, double want, double rtol, const char *what)
-{
-	if (!(fabs(got - want) <= rtol * fabs(want)))
-		fail_msg("%s: got %.17g, want %.17g (rel err %.3g > %.3g)", what, got, want,
-			 fabs(got - want) / fabs(want), rtol);
-}
-
-static void close_abs(double got, double want, double atol, const char *what)
-{
-	if (!(fabs(got - want) <= atol))
-		fail_msg("%s: got %.17g, want %.17g (err %.3g > %.3g)", what, got, want,
-			 fabs(got - want), atol);
 }
 
 /* Hand expansion of det(M s^2 + D s + K_lin) with

@@ -13,6 +13,8 @@
 
 #include <cmocka.h>
 
+#include "check.h"
+
 #include "vsx/traj.h"
 
 static const double TAU = 2 * M_PI;
@@ -23,16 +25,13 @@ static char dir[64];
 static int setup(void **state)
 {
 	(void)state;
-	strcpy(dir, "/tmp/vsx-test-traj-XXXXXX");
-	return mkdtemp(dir) ? 0 : -1;
+	return test_dir_make(dir, sizeof dir, "traj");
 }
 
 static int teardown(void **state)
 {
 	(void)state;
-	char cmd[128];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-	return system(cmd) == 0 ? 0 : -1;
+	return test_dir_remove(dir);
 }
 
 static const char *write_file(const char *name, const char *text)
@@ -44,13 +43,6 @@ static const char *write_file(const char *name, const char *text)
 	fputs(text, fp);
 	fclose(fp);
 	return path;
-}
-
-static void close_abs(double got, double want, double atol, const char *what)
-{
-	if (!(fabs(got - want) <= atol))
-		fail_msg("%s: got %.17g, want %.17g (err %.3g > %.3g)", what, got, want,
-			 fabs(got - want), atol);
 }
 
 static void expect_contains(const char *msg, const char *part)
