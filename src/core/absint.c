@@ -8,6 +8,9 @@
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "absint.h"
 
@@ -180,7 +183,20 @@ static void bits_of(const double *restrict X, int m, uint64_t *restrict cross,
 		uint64_t sw = 0, dw = 0;
 		int end = w * 64 + 64 < m + 2 ? 64 : m + 2 - w * 64;
 		const double *x = X + w * 64;
-		for (int k = 0; k < end; k++) {
+		int k = 0;
+#ifdef __SSE2__
+		/* two samples at a time: the same compares, as bit masks */
+		const __m128d zero = _mm_setzero_pd(), sign = _mm_set1_pd(-0.0);
+		for (; k + 2 <= end; k += 2) {
+			__m128d v = _mm_loadu_pd(x + k), pv = _mm_loadu_pd(x + k - 1);
+			__m128d av = _mm_andnot_pd(sign, v), ap = _mm_andnot_pd(sign, pv);
+			sw |= (uint64_t)_mm_movemask_pd(_mm_cmplt_pd(v, zero)) << k;
+			dw |= (uint64_t)_mm_movemask_pd(_mm_cmplt_pd(av, ap)) << k;
+		}
+		if (k)
+			prev = fabs(x[k - 1]);
+#endif
+		for (; k < end; k++) {
 			double ax = fabs(x[k]);
 			sw |= (uint64_t)(x[k] < 0) << k;
 			dw |= (uint64_t)(ax < prev) << k;

@@ -184,8 +184,15 @@ static void run_task(worker *wk, size_t task)
 		wk->current = (long)combo;
 	}
 	double pdd = vsx_power_dd(wk->w);
+	index_of(j, j->sax, j->nsax, s0, idx);
 	for (size_t s = s0; s < s1; s++) {
-		index_of(j, j->sax, j->nsax, s, idx);
+		if (s > s0) /* the next stiffness point: an odometer, the last axis fastest */
+			for (int k = j->nsax - 1; k >= 0; k--) {
+				int a = j->sax[k];
+				if (++idx[a] < m->axis[a].n)
+					break;
+				idx[a] = 0;
+			}
 		for (int k = 0; k < j->nsax; k++)
 			vsx_param_put_double(&p, m->axis[j->sax[k]].key, j->values[j->sax[k]][idx[j->sax[k]]]);
 		vsx_power_model pm;
