@@ -63,8 +63,12 @@ static const unsigned long long p10[20] = {
 __extension__ typedef unsigned __int128 u128;
 
 /* Exact shortest digits for 1e-5 <= v < 1e15 (nearly every value vsx
- * prints): v = M 2^E, candidate m of prec digits is round(v 10^k),
- * kept when |m 10^-k - v| is below half an ulp. */
+ * prints): v = M 2^E; with k such that v 10^k = N / 2^d has 17 digits
+ * before the point, t = floor(v 10^k), the nearest decimals of 15, 16
+ * and 17 digits are t rounded to a multiple of 100, 10 and 1. The first
+ * within half an ulp of v is the shortest (v has 15.95 digits: no
+ * shorter text can be nearer than the 15-digit one). Returns the digits
+ * as m, scaled so that v ~ m 10^(e - 16), or -1 outside the range. */
 static int exact_digits(double v, unsigned long long *mout, int *eout)
 {
 	uint64_t bits;
@@ -74,8 +78,6 @@ static int exact_digits(double v, unsigned long long *mout, int *eout)
 		return -1; /* subnormal: not in range anyway */
 	unsigned long long M = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
 	int E = be - 1075;
-	/* floor(log10(v)) or one less: log10(2) ~ 78913 / 2^18 */
-	int e0 = ((E + 52) * 78913) >> 18;
 	static const unsigned long long p5[28] = {
 		1ULL, 5ULL, 25ULL, 125ULL, 625ULL, 3125ULL, 15625ULL, 78125ULL, 390625ULL,
 		1953125ULL, 9765625ULL, 48828125ULL, 244140625ULL, 1220703125ULL,
@@ -84,46 +86,62 @@ static int exact_digits(double v, unsigned long long *mout, int *eout)
 		2384185791015625ULL, 11920928955078125ULL, 59604644775390625ULL,
 		298023223876953125ULL, 1490116119384765625ULL, 7450580596923828125ULL
 	};
-	for (int prec = 15; prec <= 17; prec++) {
-		int e = e0; /* a carry at one precision is not one at the next */
-		for (int tries = 0; tries < 3; tries++) {
-			int k = prec - 1 - e, s = E + k;
-			if (k < 0 || k > 27 || s > 0 || s < -100)
-				return -1;
-			int d = -s;
-			u128 N = (u128)M * p5[k]; /* v 10^k = N / 2^d */
-			u128 q = d >= 128 ? 0 : N >> d;
-			u128 r = N - (q << d);
-			u128 half = (u128)1 << (d - 1 + (d == 0));
-			if (d == 0)
-				r = 0;
-			if (r > half || (r == half && (q & 1)))
+	/* floor(log10(v)) or one less: log10(2) ~ 78913 / 2^18 */
+	int e = ((E + 52) * 78913) >> 18;
+	for (int tries = 0; tries < 2; tries++, e++) {
+		int k = 16 - e, d = -(E + k);
+		if (k < 0 || k > 27 || d < 0 || d > 100)
+			return -1;
+		u128 N = (u128)M * p5[k];
+		u128 T = N >> d, r = N - (T << d); /* N / 2^d = T + r / 2^d */
+		if (T >= p10[17])
+			continue; /* e was one too small */
+		unsigned long long t = (unsigned long long)T;
+		u128 lim = p5[k]; /* one ulp of v, in units of 2^-d 10^-k, is 2 lim */
+		for (int j = 2; j >= 0; j--) {
+			unsigned long long p = p10[j], q = t / p;
+			u128 frac = ((u128)(t % p) << d) + r, half = ((u128)p << d) >> 1;
+			if (frac && (frac > half || (frac == half && (q & 1))))
 				q++;
-			unsigned long long lo = p10[prec - 1], hi = p10[prec];
-			if (q >= hi) {
-				e++;
-				continue;
+			unsigned long long Q = q * p;
+			/* |Q 2^d - N| = |(Q - t) 2^d - r| */
+			u128 err;
+			int below;
+			if (Q >= t) {
+				u128 a = (u128)(Q - t) << d;
+				err = a >= r ? a - r : r - a;
+				below = a < r;
+			} else {
+				err = ((u128)(t - Q) << d) + r;
+				below = 1;
 			}
-			if (q < lo) {
-				e--;
-				continue;
+			int lower_gap_small = M == (1ULL << 52) && below;
+			if (j == 0 || (lower_gap_small ? 4 * err < lim : 2 * err < lim)) {
+				/* rounded up to the next decade: 10^(e + 1) */
+				*mout = Q == p10[17] ? p10[16] : Q;
+				*eout = Q == p10[17] ? e + 1 : e;
+				return 17 - j;
 			}
-			/* error |q 2^d - N| against half an ulp, 5^k 2^(d-d)/2 */
-			u128 qd = q << d;
-			u128 err = qd > N ? qd - N : N - qd;
-			u128 lim = p5[k];
-			int lower_gap_small = (M == (1ULL << 52)) && qd < N;
-			if (prec == 17 || (lower_gap_small ? 4 * err < lim : 2 * err < lim)) {
-				*mout = (unsigned long long)q;
-				*eout = e;
-				return prec;
-			}
-			break;
 		}
 	}
 	return -1;
 }
 #endif
+
+static const char pairs[] =
+	"00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+	"40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+	"8081828384858687888990919293949596979899";
+
+/* v < 10^8 as exactly eight digits */
+static void put8(char *o, uint32_t v)
+{
+	uint32_t a = v / 10000, b = v % 10000;
+	memcpy(o, pairs + 2 * (a / 100), 2);
+	memcpy(o + 2, pairs + 2 * (a % 100), 2);
+	memcpy(o + 4, pairs + 2 * (b / 100), 2);
+	memcpy(o + 6, pairs + 2 * (b % 100), 2);
+}
 
 int vsx_fmt_double(char *buf, double v)
 {
@@ -142,23 +160,16 @@ int vsx_fmt_double(char *buf, double v)
 #else
 	goto slow;
 #endif
-	static const char pairs[] =
-		"00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-		"40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-		"8081828384858687888990919293949596979899";
-	char d[24], *end = d + sizeof d, *q = end;
+	char d[24], *end = d + sizeof d, *q;
 	while (m % 10 == 0)
 		m /= 10;
-	for (; m >= 100; m /= 100) {
-		q -= 2;
-		memcpy(q, pairs + 2 * (m % 100), 2);
-	}
-	if (m >= 10) {
-		q -= 2;
-		memcpy(q, pairs + 2 * m, 2);
-	} else {
-		*--q = (char)('0' + m);
-	}
+	/* m < 10^17: three blocks of eight digits, written independently */
+	put8(d + 16, (uint32_t)(m % 100000000));
+	m /= 100000000;
+	put8(d + 8, (uint32_t)(m % 100000000));
+	put8(d, (uint32_t)(m / 100000000));
+	for (q = d; *q == '0'; q++)
+		;
 	int nd = (int)(end - q); /* significant digits, first at q */
 	char *o = buf;
 	if (v < 0)
