@@ -18,6 +18,8 @@ typedef struct {
 	char text[8];       /* UTF-8 of the cell's character, NUL-terminated; "" = blank */
 	unsigned char fg;   /* VSX_COL_* */
 	unsigned char attr; /* VSX_ATTR_* bits */
+	unsigned char shade; /* a heat map's level under the character, 0..255:
+				not printed, drawn by vsx_grid_svg */
 } vsx_cell;
 
 #define VSX_ATTR_BOLD 1u
@@ -38,6 +40,10 @@ int vsx_grid_text(vsx_grid *g, int col, int row, const char *utf8, int fg, unsig
 /* Prints rows as lines, trailing blanks trimmed; ANSI colours when
  * color is non-zero. */
 int vsx_grid_print(const vsx_grid *g, FILE *fp, int color);
+/* The grid as an SVG picture on white, 8 x 16 px a cell: braille cells
+ * as their dots, box drawing as lines, shade blocks as filled cells,
+ * other text in a monospace font; colours unless color is zero. */
+int vsx_grid_svg(const vsx_grid *g, FILE *fp, int color);
 /* (Added.) The columns vsx_grid_text takes for utf8: one per code
  * point, one per invalid sequence (written as '?', as are control
  * characters). */

@@ -171,6 +171,12 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 					a->height = (int)n;
 				continue;
 			}
+			if ((v = opt_value(argc, argv, &i, "--svg"))) {
+				if (need("--svg", v))
+					return CLI_USAGE;
+				a->svg = v;
+				continue;
+			}
 			if ((v = opt_value(argc, argv, &i, "--key"))) {
 				const vsx_param_info *pi = vsx_param_find(v);
 				if (!pi || !(pi->flags & VSX_PF_MAPPABLE) || pi->name[0] != 'k')

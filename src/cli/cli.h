@@ -52,6 +52,7 @@ typedef struct {
 	const char *outdir;
 	int threads;
 	int width, height, ascii, color; /* plot; color -1: automatic */
+	const char *svg;                 /* plot --svg FILE, "-" standard output */
 	const vsx_param_info *key;       /* plot --key */
 	int help;
 } cli_args;

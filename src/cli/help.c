@@ -14,6 +14,7 @@ void help_main(FILE *fp)
 	      "       vsx batch  PRESET... [-o DIR]\n"
 	      "       vsx plot   bode|modes|power|map|laws|spectrum [PRESET] [-s ...] [--width W]\n"
 	      "                  [--height H] [--ascii] [--color|--no-color] [--key K]\n"
+	      "                  [--svg FILE]\n"
 	      "       vsx --help | --version | COMMAND --help\n"
 	      "\n"
 	      "Dynamics of variable-stiffness actuators (SEA, PEA, SoPEA, SiPEA, SioPEA):\n"
@@ -77,12 +78,15 @@ static const struct {
 	  "where the topology has no such law or no positive stiffness exists.\n" },
 	{ "plot",
 	  "usage: vsx plot KIND [PRESET] [-s KEY=VALUE]... [--width W] [--height H] [--ascii]\n"
-	  "                [--color | --no-color] [--key k_s|k_pi|k_po|k_p]\n"
+	  "                [--color | --no-color] [--key k_s|k_pi|k_po|k_p] [--svg FILE]\n"
 	  "Prints the picture the explorer draws: KIND bode, modes, power, map, laws or\n"
 	  "spectrum (harmonics of q_o, tau_o, tau_i),\n"
 	  "sized to the terminal or W x H (default 80 x 24 when not a terminal). Braille\n"
 	  "in a UTF-8 locale, ASCII with --ascii or otherwise; colour on a terminal unless\n"
-	  "NO_COLOR is set. --key: the stiffness the power and laws pictures vary.\n" },
+	  "NO_COLOR is set. --key: the stiffness the power and laws pictures vary.\n"
+	  "--svg FILE (- for standard output): the same picture as an SVG file for slides\n"
+	  "and documents, W x H cells (default 100 x 30) of 8 x 16 px, braille dots drawn\n"
+	  "as dots, in colour unless --no-color.\n" },
 	{ "batch",
 	  "usage: vsx batch PRESET... [-o DIR] [--format tsv|csv]\n"
 	  "Runs the [output] section of each preset (outputs = report, bode, map, laws;\n"

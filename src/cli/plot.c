@@ -1,9 +1,12 @@
 /* vsx plot KIND: the explorer's pictures on standard output, for
  * handouts, slides and scripts. */
+#include <errno.h>
 #include <langinfo.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/ioctl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -28,6 +31,43 @@ static void term_size(int *w, int *h)
 		*w = (int)v;
 	if (l && !vsx_parse_int(l, &v) && v > 0 && v < 10000)
 		*h = (int)v;
+}
+
+static int write_text(const vsx_grid *g, int color)
+{
+	if (vsx_grid_print(g, stdout, color) || fflush(stdout))
+		return cli_error("write error on standard output"), CLI_FAIL;
+	return CLI_OK;
+}
+
+/* FILE written whole or not at all: a temporary beside it, renamed */
+static int write_svg(const char *path, const vsx_grid *g, int color)
+{
+	if (!strcmp(path, "-")) {
+		if (vsx_grid_svg(g, stdout, color) || fflush(stdout))
+			return cli_error("write error on standard output"), CLI_FAIL;
+		return CLI_OK;
+	}
+	char tmp[VSX_PATH_MAX + 16];
+	int n = snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
+	if (n < 0 || (size_t)n >= sizeof tmp)
+		return cli_error("plot: file name too long: %s", path), CLI_FAIL;
+	int fd = mkstemp(tmp);
+	if (fd < 0)
+		return cli_error("plot: cannot write %s: %s", path, strerror(errno)), CLI_FAIL;
+	fchmod(fd, 0644);
+	FILE *fp = fdopen(fd, "w");
+	int bad = !fp || vsx_grid_svg(g, fp, color);
+	int err = errno;
+	if (fp ? fclose(fp) : close(fd))
+		bad = 1, err = errno;
+	if (!bad && rename(tmp, path))
+		bad = 1, err = errno;
+	if (bad) {
+		unlink(tmp);
+		return cli_error("plot: cannot write %s: %s", path, strerror(err)), CLI_FAIL;
+	}
+	return CLI_OK;
 }
 
 int cmd_plot(int argc, char **argv)
@@ -55,15 +95,19 @@ int cmd_plot(int argc, char **argv)
 		help_command("plot", stdout);
 		return CLI_OK;
 	}
-	int w, h;
-	term_size(&w, &h);
+	/* a picture for a file: its own size and colours, braille whatever
+	 * the locale (it is drawn, not printed) */
+	int w = 100, h = 30;
+	if (!a.svg)
+		term_size(&w, &h);
 	if (a.width)
 		w = a.width;
 	if (a.height)
 		h = a.height;
 	const char *nc = getenv("NO_COLOR");
-	int color = a.color >= 0 ? a.color : isatty(STDOUT_FILENO) && !(nc && nc[0]);
-	int braille = !a.ascii && !strcmp(nl_langinfo(CODESET), "UTF-8");
+	int color = a.color >= 0 ? a.color
+			: a.svg ? 1 : isatty(STDOUT_FILENO) && !(nc && nc[0]);
+	int braille = !a.ascii && (a.svg || !strcmp(nl_langinfo(CODESET), "UTF-8"));
 
 	vsx_report r;
 	vsx_err e;
@@ -98,8 +142,8 @@ int cmd_plot(int argc, char **argv)
 	case 4: vsx_view_laws(&v, &g); break;
 	default: vsx_view_spectrum(&v, &g); break;
 	}
-	if (st == CLI_OK && (vsx_grid_print(&g, stdout, color) || fflush(stdout)))
-		st = (cli_error("write error on standard output"), CLI_FAIL);
+	if (st == CLI_OK)
+		st = a.svg ? write_svg(a.svg, &g, color) : write_text(&g, color);
 	vsx_grid_free(&g);
 	return st;
 }

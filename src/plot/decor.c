@@ -17,6 +17,15 @@ void pl_put(const pl_ctx *c, int col, int row, const char *ch, int fg, unsigned 
 	vsx_grid_put(c->g, (int)gc, (int)gr, ch, strlen(ch), c->color ? fg : 0, attr);
 }
 
+void pl_shade(const pl_ctx *c, int col, int row, int level)
+{
+	long long gc = c->col0 + col, gr = c->row0 + row;
+	if (col < 0 || row < 0 || col >= c->cols || row >= c->rows || gc < 0 || gr < 0 ||
+	    gc >= c->g->cols || gr >= c->g->rows)
+		return;
+	c->g->cells[gr * c->g->cols + gc].shade = (unsigned char)level;
+}
+
 /* UTF-8 text from col, cut at column maxcol; returns the end column */
 int pl_text(const pl_ctx *c, int col, int row, const char *s, int maxcol, int fg,
 	    unsigned attr)

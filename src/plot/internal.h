@@ -116,6 +116,8 @@ typedef struct {
 
 /* one character at plot-relative (col, row), fg only with colour */
 void pl_put(const pl_ctx *c, int col, int row, const char *ch, int fg, unsigned attr);
+/* the heat map's level (0..255) under the cell, whatever is drawn on it */
+void pl_shade(const pl_ctx *c, int col, int row, int level);
 /* UTF-8 text from col, cut at column maxcol; returns the end column */
 int pl_text(const pl_ctx *c, int col, int row, const char *s, int maxcol, int fg,
 	    unsigned attr);

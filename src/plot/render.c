@@ -85,6 +85,7 @@ static void draw_heat(const pl_ctx *c, const vsx_plot *p, const pl_layout *L,
 			int lev = t >= 1 ? nlev - 1 : t > 0 ? (int)(t * nlev) : 0;
 			if (lev > 0) {
 				pl_put(c, L->in_col + k, L->in_row + r, u ? utf8[lev] : ascii[lev], 0, 0);
+				pl_shade(c, L->in_col + k, L->in_row + r, lev * 255 / (nlev - 1));
 				if (shaded)
 					shaded[(size_t)r * (size_t)L->in_cols + (size_t)k] = 1;
 			}
@@ -295,8 +296,10 @@ void vsx_plot_render(vsx_plot *p, vsx_grid *g, int col0, int row0)
 	pl_layout_compute(p, &L);
 	pl_ctx c = { g, col0, row0, p->cols, p->rows, p->color };
 	for (int r = 0; r < p->rows; r++)
-		for (int k = 0; k < p->cols; k++)
+		for (int k = 0; k < p->cols; k++) {
 			pl_put(&c, k, r, "", 0, 0);
+			pl_shade(&c, k, r, 0);
+		}
 	if (L.in_cols < 1 || L.in_rows < 1)
 		return;
 	unsigned char *shaded = p->heat && p->mode == VSX_CANVAS_ASCII

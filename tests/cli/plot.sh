@@ -1,6 +1,6 @@
 # vsx plot: every picture at the requested size, ASCII with --ascii,
 # braille in a UTF-8 locale, no colour codes off a terminal, the same
-# numbers as report in the pictures' text, errors
+# numbers as report in the pictures' text, --svg, errors
 . tests/cli/lib.sh
 
 for kind in bode modes power map laws spectrum; do
@@ -52,6 +52,47 @@ ok plot laws presets/fig9b-pea.preset --ascii --width 80 --height 20 &&
 	{ NCHECK=$((NCHECK + 1)); grep -q 'k_p \[Nm/rad\]' "$T/out" || fail "plot laws fig9b: x axis is not k_p"; }
 ok plot power -s topology=sipea --key k_pi --ascii --width 80 --height 30 &&
 	{ NCHECK=$((NCHECK + 1)); grep -q 'over k_pi' "$T/out" || fail "plot power --key k_pi: no k_pi title"; }
+
+# --svg FILE: well-formed SVG of the same picture: one circle for every
+# braille dot of the text rendering at that size, the texts there
+for kind in bode map; do
+	if ok plot "$kind" --svg "$T/$kind.svg" --width 100 --height 30; then
+		NCHECK=$((NCHECK + 1))
+		[ -s "$T/out" ] && fail "plot $kind --svg FILE: output on standard output"
+		LC_ALL=C.UTF-8 "$VSX" plot "$kind" --width 100 --height 30 --no-color >"$T/$kind.txt"
+		NCHECK=$((NCHECK + 1))
+		res=$(python3 - "$T/$kind.svg" "$T/$kind.txt" <<'PY' 2>&1
+import sys, xml.etree.ElementTree as ET
+ns = "{http://www.w3.org/2000/svg}"
+root = ET.parse(sys.argv[1]).getroot()
+assert root.tag == ns + "svg", root.tag
+assert (root.get("width"), root.get("height")) == ("800", "480"), root.attrib
+circles = len(root.findall(".//" + ns + "circle"))
+text = open(sys.argv[2], encoding="utf-8").read()
+dots = sum(bin(ord(ch) - 0x2800).count("1") for ch in text if 0x2800 <= ord(ch) <= 0x28FF)
+assert circles == dots, "%d circles for %d braille dots" % (circles, dots)
+words = " ".join(t.text or "" for t in root.iter(ns + "text"))
+for w in sys.argv[3:]:
+    assert w in words, w
+PY
+)
+		[ -z "$res" ] || fail "plot $kind --svg: $res"
+	fi
+done
+NCHECK=$((NCHECK + 1))
+grep -q 'magnitude' "$T/bode.svg" && grep -q 'f \[Hz\]' "$T/bode.svg" ||
+	fail "plot bode --svg: no 'magnitude' or 'f [Hz]' text"
+# "-": standard output; the file replaced whole, nothing left beside it
+ok plot laws --svg - --width 60 --height 20 &&
+	{ NCHECK=$((NCHECK + 1)); head -n 1 "$T/out" | grep -q '^<?xml' || fail "plot --svg -: no SVG on standard output"; }
+printf 'old\n' >"$T/old.svg"
+ok plot modes --svg "$T/old.svg"
+NCHECK=$((NCHECK + 1))
+grep -q '^old$' "$T/old.svg" && fail "plot --svg over a file: the old content is still there"
+NCHECK=$((NCHECK + 1))
+[ "$(ls "$T" | grep -c 'old.svg.')" -eq 0 ] || fail "plot --svg: a temporary file left: $(ls "$T")"
+err 1 "cannot write $T/no/such/dir/x.svg" plot bode --svg "$T/no/such/dir/x.svg"
+err 2 "--svg needs a value" plot bode --svg
 
 # errors
 err 2 "unknown picture 'frob'" plot frob

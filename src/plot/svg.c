@@ -1,0 +1,187 @@
+/* A character grid as an SVG picture, the same picture as on the
+ * terminal but drawn, not typeset where it can be: braille cells become
+ * their dots, box-drawing characters lines, shade blocks and the heat
+ * map's level under any character (vsx_cell.shade) filled cells; the
+ * rest is text in a monospace font, each run stretched to its cells
+ * so that the columns line up whatever the font. */
+#include <stdio.h>
+#include <string.h>
+
+#include "vsx/canvas.h"
+#include "internal.h"
+
+#define CW 8.0  /* cell width, px */
+#define CH 16.0 /* cell height, px */
+
+/* on white paper: yellow and white darkened to stay readable */
+static const char *const ink[VSX_NCOLORS] = {
+	"#1a1a1a", "#c0392b", "#1e8449", "#b7950b", "#2058b0", "#9b2d9b", "#138d90", "#5d6d7e",
+};
+
+static const char *cell_ink(const vsx_cell *c, int color)
+{
+	return ink[color && c->fg < VSX_NCOLORS ? c->fg : 0];
+}
+
+/* the code point of a cell, -1 for blank or invalid */
+static int cell_cp(const vsx_cell *c)
+{
+	if (!memchr(c->text, '\0', sizeof c->text) || !c->text[0])
+		return -1;
+	size_t len;
+	int cp = vsx_utf8_next(c->text, &len);
+	return c->text[len] ? -1 : cp;
+}
+
+/* box drawing: arms from the centre, bits 1 left, 2 right, 4 up, 8 down;
+ * 16 dashed */
+static int box_arms(int cp)
+{
+	switch (cp) {
+	case 0x2500: return 1 | 2;
+	case 0x2502: return 4 | 8;
+	case 0x250C: return 2 | 8;
+	case 0x2510: return 1 | 8;
+	case 0x2514: return 2 | 4;
+	case 0x2518: return 1 | 4;
+	case 0x251C: return 2 | 4 | 8;
+	case 0x2524: return 1 | 4 | 8;
+	case 0x252C: return 1 | 2 | 8;
+	case 0x2534: return 1 | 2 | 4;
+	case 0x253C: return 1 | 2 | 4 | 8;
+	case 0x2504: return 16 | 1 | 2;
+	case 0x2506: return 16 | 4 | 8;
+	default: return 0;
+	}
+}
+
+/* shade blocks of the heat map: opacity in quarters, 0 if none */
+static int shade_quarters(int cp)
+{
+	switch (cp) {
+	case 0x2591: return 1;
+	case 0x2592: return 2;
+	case 0x2593: return 3;
+	case 0x2588: return 4;
+	default: return 0;
+	}
+}
+
+static int is_drawn(int cp)
+{
+	return (cp >= 0x2800 && cp <= 0x28FF) || box_arms(cp) || shade_quarters(cp);
+}
+
+static void put_escaped(FILE *fp, const char *s, size_t n)
+{
+	for (size_t i = 0; i < n; i++)
+		switch (s[i]) {
+		case '<': fputs("&lt;", fp); break;
+		case '>': fputs("&gt;", fp); break;
+		case '&': fputs("&amp;", fp); break;
+		case '"': fputs("&quot;", fp); break;
+		default: fputc(s[i], fp);
+		}
+}
+
+static void draw_braille(FILE *fp, int cp, int col, int row, const char *fill)
+{
+	/* dot bits 0-7: (0,0) (0,1) (0,2) (1,0) (1,1) (1,2) (0,3) (1,3) */
+	static const int dx[8] = { 0, 0, 0, 1, 1, 1, 0, 1 }, dy[8] = { 0, 1, 2, 0, 1, 2, 3, 3 };
+	for (int b = 0; b < 8; b++)
+		if ((cp - 0x2800) >> b & 1)
+			fprintf(fp, "<circle cx=\"%g\" cy=\"%g\" r=\"1.3\" fill=\"%s\"/>\n",
+				col * CW + (dx[b] + 0.5) * CW / 2, row * CH + (dy[b] + 0.5) * CH / 4, fill);
+}
+
+static void draw_box(FILE *fp, int arms, int col, int row, const char *stroke)
+{
+	double x = col * CW + CW / 2, y = row * CH + CH / 2;
+	const char *dash = arms & 16 ? " stroke-dasharray=\"2 2\"" : "";
+	if (arms & 3)
+		fprintf(fp, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\"%s/>\n",
+			arms & 1 ? col * CW : x, y, arms & 2 ? (col + 1) * CW : x, y, stroke, dash);
+	if (arms & 12)
+		fprintf(fp, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\"%s/>\n", x,
+			arms & 4 ? row * CH : y, x, arms & 8 ? (row + 1) * CH : y, stroke, dash);
+}
+
+/* a run of text cells from col on row with the same ink and attributes */
+static int text_run(FILE *fp, const vsx_grid *g, int row, int col, int color)
+{
+	const vsx_cell *c0 = &g->cells[(size_t)row * (size_t)g->cols + (size_t)col];
+	int end = col;
+	char buf[8 * 512];
+	size_t len = 0;
+	while (end < g->cols && end - col < 512) {
+		const vsx_cell *c = &g->cells[(size_t)row * (size_t)g->cols + (size_t)end];
+		int cp = cell_cp(c);
+		if (cp < 0 || is_drawn(cp) || cell_ink(c, color) != cell_ink(c0, color) ||
+		    c->attr != c0->attr)
+			break;
+		size_t n = strlen(c->text);
+		memcpy(buf + len, c->text, n);
+		len += n;
+		end++;
+	}
+	if (end == col)
+		return col + 1;
+	/* blank cells inside a run are spaces: keep them, the run is stretched */
+	const char *fill = cell_ink(c0, color);
+	if (c0->attr & VSX_ATTR_REVERSE) {
+		fprintf(fp, "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"%s\"/>\n",
+			col * CW, row * CH, (end - col) * CW, CH, fill);
+		fill = "#ffffff";
+	}
+	fprintf(fp, "<text x=\"%g\" y=\"%g\" textLength=\"%g\" lengthAdjust=\"spacingAndGlyphs\" fill=\"%s\"%s%s>",
+		col * CW, row * CH + CH * 0.75, (end - col) * CW, fill,
+		c0->attr & VSX_ATTR_BOLD ? " font-weight=\"bold\"" : "",
+		c0->attr & VSX_ATTR_DIM ? " opacity=\"0.6\"" : "");
+	put_escaped(fp, buf, len);
+	fputs("</text>\n", fp);
+	return end;
+}
+
+int vsx_grid_svg(const vsx_grid *g, FILE *fp, int color)
+{
+	if (!g || !fp)
+		return -1;
+	fprintf(fp,
+		"<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+		"<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" "
+		"viewBox=\"0 0 %g %g\">\n"
+		"<rect width=\"100%%\" height=\"100%%\" fill=\"#ffffff\"/>\n"
+		"<g font-family=\"DejaVu Sans Mono, Menlo, Consolas, monospace\" font-size=\"13\" "
+		"xml:space=\"preserve\" stroke-width=\"1\">\n",
+		g->cols * CW, g->rows * CH, g->cols * CW, g->rows * CH);
+	/* the heat map first, under the dots and text drawn on it */
+	for (int r = 0; r < g->rows && g->cells; r++)
+		for (int c = 0; c < g->cols; c++) {
+			const vsx_cell *cell = &g->cells[(size_t)r * (size_t)g->cols + (size_t)c];
+			int q = shade_quarters(cell_cp(cell));
+			double op = cell->shade ? cell->shade / 255.0 : q / 4.0;
+			if (op > 0)
+				fprintf(fp, "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" "
+					    "fill=\"%s\" fill-opacity=\"%.3g\"/>\n",
+					c * CW, r * CH, CW, CH, q && !cell->shade ? cell_ink(cell, color) : ink[0], op);
+		}
+	for (int r = 0; r < g->rows && g->cells; r++)
+		for (int c = 0; c < g->cols;) {
+			const vsx_cell *cell = &g->cells[(size_t)r * (size_t)g->cols + (size_t)c];
+			int cp = cell_cp(cell);
+			const char *col = cell_ink(cell, color);
+			if (cp < 0 || cp == ' ') {
+				c++;
+			} else if (cp >= 0x2800 && cp <= 0x28FF) {
+				draw_braille(fp, cp, c++, r, col);
+			} else if (box_arms(cp)) {
+				draw_box(fp, box_arms(cp), c++, r, col);
+			} else if (shade_quarters(cp)) {
+				c++; /* drawn above */
+			} else {
+				c = text_run(fp, g, r, c, color);
+			}
+		}
+	fputs("</g>\n</svg>\n", fp);
+	return ferror(fp) ? -1 : 0;
+}
