@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "tui.h"
+#include "vsx/canvas.h"
 #include "vsx/preset.h"
 
 static int cmp(const void *x, const void *y)
@@ -68,6 +69,21 @@ int open_scan(app *a)
 	return a->npresets;
 }
 
+/* line cut to width columns, with an ellipsis where it was cut */
+static void fit_line(char *line, int width, int utf8)
+{
+	if (width < 4 || vsx_utf8_cols(line) <= width)
+		return;
+	const char *dots = utf8 ? "\xe2\x80\xa6" : "...";
+	int keep = width - (utf8 ? 1 : 3);
+	char *p = line;
+	for (int n = 0; *p && n < keep; n++) /* a code point at a time */
+		do
+			p++;
+		while ((*p & 0xC0) == 0x80);
+	strcpy(p, dots);
+}
+
 static void open_draw(app *a)
 {
 	blit_text(a, 0, 1, a->cols - 1, "Open a preset (Enter opens, Esc returns)", VSX_COL_CYAN,
@@ -84,6 +100,7 @@ static void open_draw(app *a)
 		char line[400];
 		int sel = a->open_top + i == a->open_sel;
 		snprintf(line, sizeof line, "%s%-24s %s", sel ? "> " : "  ", e->name, e->desc);
+		fit_line(line, a->cols - 1, a->braille);
 		blit_text(a, 2 + i, 1, a->cols - 1, line, sel ? VSX_COL_YELLOW : 0,
 			  sel ? VSX_ATTR_REVERSE : 0);
 	}
