@@ -56,12 +56,15 @@ static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 	char *start = o, dd[VSX_NUM_BUF];
 	double last_dd = NAN;
 	int dd_len = 0;
+	size_t rest = g0;
+	for (int a = na - 1; a >= 0; a--) {
+		idx[a] = (int)(rest % (size_t)m->axis[a].n);
+		rest /= (size_t)m->axis[a].n;
+	}
 	for (size_t g = g0; g < g1; g++) {
-		size_t rest = g;
-		for (int a = na - 1; a >= 0; a--) {
-			idx[a] = (int)(rest % (size_t)m->axis[a].n);
-			rest /= (size_t)m->axis[a].n;
-		}
+		if (g > g0) /* the next grid point: the last axis fastest */
+			for (int a = na - 1; a >= 0 && ++idx[a] == m->axis[a].n; a--)
+				idx[a] = 0;
 		for (int a = 0; a < na; a++) {
 			memcpy(o, p->at[a].s[idx[a]], p->at[a].len[idx[a]]);
 			o += p->at[a].len[idx[a]];
