@@ -33,24 +33,17 @@ static int count_lines(const char *path)
 static int run_one(const char *dir, const char *name, const char *kind, const vsx_params *p,
 		   const vsx_output *o, int csv)
 {
-	char path[VSX_PATH_MAX + 64], tmp[VSX_PATH_MAX + 80];
+	char path[VSX_PATH_MAX + 64];
 	int len = snprintf(path, sizeof path, "%s/%s-%s.%s", dir, name, kind, csv ? "csv" : "tsv");
 	if (len < 0 || (size_t)len >= sizeof path)
 		return cli_error("batch: output path too long: %s/%s-%s", dir, name, kind), CLI_FAIL;
-	snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
-	int fd = mkstemp(tmp);
-	if (fd < 0)
-		return cli_error("batch: cannot write %s: %s", path, strerror(errno)), CLI_FAIL;
-	fchmod(fd, 0644);
-	FILE *fp = fdopen(fd, "w");
+	out_file f;
+	if (out_file_open(&f, "batch", path))
+		return CLI_FAIL;
 	table t;
-	if (!fp || table_open(&t, fp, csv)) {
-		if (fp)
-			fclose(fp);
-		else
-			close(fd);
-		unlink(tmp);
-		return cli_error("batch: out of memory"), CLI_FAIL;
+	if (table_open(&t, f.fp, csv)) {
+		cli_error("batch: out of memory");
+		return out_file_commit(&f, "batch", CLI_FAIL);
 	}
 	int st;
 	if (!strcmp(kind, "report")) {
@@ -72,17 +65,10 @@ static int run_one(const char *dir, const char *name, const char *kind, const vs
 		if (st == CLI_OK)
 			st = write_map(&t, p, axes, n, 0);
 	}
-	int werr = table_close(&t);
-	if (fclose(fp) && !werr)
-		werr = 1;
-	if (st == CLI_OK && werr)
+	if (table_close(&t) && st == CLI_OK)
 		st = (cli_error("batch: write error on %s", path), CLI_FAIL);
-	if (st == CLI_OK && rename(tmp, path))
-		st = (cli_error("batch: cannot write %s: %s", path, strerror(errno)), CLI_FAIL);
-	if (st != CLI_OK) {
-		unlink(tmp);
+	if ((st = out_file_commit(&f, "batch", st)) != CLI_OK)
 		return st;
-	}
 	printf("wrote %s (%d lines)\n", path, count_lines(path));
 	return CLI_OK;
 }

@@ -30,6 +30,20 @@ void table_write(table *t, const char *s, size_t n); /* whole rows, after the bu
 void table_header(table *t, const char *const *names, int n);
 int table_close(table *t); /* 0 when everything was written */
 
+/* outfile.c: a file replaced whole or not at all, through a temporary
+ * beside it; errors are printed as "WHO: ..." */
+typedef struct {
+	FILE *fp; /* write here between open and commit */
+	const char *path;
+	char tmp[VSX_PATH_MAX + 80];
+} out_file;
+
+int out_file_open(out_file *f, const char *who, const char *path);
+/* st: the writer's status; CLI_OK renames into place (when everything
+ * was written), anything else removes the temporary; returns the final
+ * status */
+int out_file_commit(out_file *f, const char *who, int st);
+
 /* options a command accepts */
 enum {
 	OPT_SET = 1, OPT_FORMAT = 2, OPT_RANGE = 4, OPT_AXES = 8, OPT_OUTDIR = 16,

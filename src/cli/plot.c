@@ -1,12 +1,10 @@
 /* vsx plot KIND: the explorer's pictures on standard output, for
  * handouts, slides and scripts. */
-#include <errno.h>
 #include <langinfo.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/ioctl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -40,7 +38,6 @@ static int write_text(const vsx_grid *g, int color)
 	return CLI_OK;
 }
 
-/* FILE written whole or not at all: a temporary beside it, renamed */
 static int write_svg(const char *path, const vsx_grid *g, int color)
 {
 	if (!strcmp(path, "-")) {
@@ -48,26 +45,13 @@ static int write_svg(const char *path, const vsx_grid *g, int color)
 			return cli_error("write error on standard output"), CLI_FAIL;
 		return CLI_OK;
 	}
-	char tmp[VSX_PATH_MAX + 16];
-	int n = snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
-	if (n < 0 || (size_t)n >= sizeof tmp)
-		return cli_error("plot: file name too long: %s", path), CLI_FAIL;
-	int fd = mkstemp(tmp);
-	if (fd < 0)
-		return cli_error("plot: cannot write %s: %s", path, strerror(errno)), CLI_FAIL;
-	fchmod(fd, 0644);
-	FILE *fp = fdopen(fd, "w");
-	int bad = !fp || vsx_grid_svg(g, fp, color);
-	int err = errno;
-	if (fp ? fclose(fp) : close(fd))
-		bad = 1, err = errno;
-	if (!bad && rename(tmp, path))
-		bad = 1, err = errno;
-	if (bad) {
-		unlink(tmp);
-		return cli_error("plot: cannot write %s: %s", path, strerror(err)), CLI_FAIL;
-	}
-	return CLI_OK;
+	out_file f;
+	if (out_file_open(&f, "plot", path))
+		return CLI_FAIL;
+	int st = CLI_OK;
+	if (vsx_grid_svg(g, f.fp, color))
+		st = (cli_error("plot: write error on %s", path), CLI_FAIL);
+	return out_file_commit(&f, "plot", st);
 }
 
 int cmd_plot(int argc, char **argv)
