@@ -7,18 +7,7 @@
 files() { (cd "$1" 2>/dev/null && ls -A | sort | tr '\n' ' '); }
 
 # berr STATUS MESSAGE ARGS...: as err, but stdout may say what was written
-berr() {
-	b_st=$1
-	b_msg=$2
-	shift 2
-	run "$@"
-	NCHECK=$((NCHECK + 1))
-	if [ "$RC" -ne "$b_st" ]; then
-		fail "$LAST: exit status $RC, want $b_st (stderr: $(head -c 300 "$T/err"))"
-	elif ! grep -qF -- "$b_msg" "$T/err"; then
-		fail "$LAST: stderr lacks '$b_msg', got: $(head -c 300 "$T/err")"
-	fi
-}
+berr() { err_check Fo "$@"; }
 
 cat >"$T/full.preset" <<'PRESET'
 # every output, grids set

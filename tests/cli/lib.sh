@@ -34,40 +34,37 @@ ok() {
 	return 0
 }
 
-# err STATUS MESSAGE ARGS...: vsx exits STATUS, prints nothing on stdout
-# and a 'vsx: ' line on stderr that contains MESSAGE (a fixed string)
-err() {
-	e_st=$1
-	e_msg=$2
-	shift 2
+# err_check MODE STATUS MESSAGE ARGS...: the checks of err, err_re and
+# batch.sh's berr: vsx ARGS exits STATUS and its stderr holds MESSAGE, a
+# fixed string (MODE F, E: an extended regular expression); MODE with o:
+# stdout may hold text; with v: stderr has a 'vsx: ' line
+err_check() {
+	e_mode=$1
+	e_st=$2
+	e_msg=$3
+	shift 3
 	run "$@"
 	NCHECK=$((NCHECK + 1))
 	if [ "$RC" -ne "$e_st" ]; then
 		fail "$LAST: exit status $RC, want $e_st (stderr: $(head -c 300 "$T/err"))"
-	elif [ -s "$T/out" ]; then
+	elif [ "${e_mode#*o}" = "$e_mode" ] && [ -s "$T/out" ]; then
 		fail "$LAST: printed on stdout on error: $(head -c 200 "$T/out")"
-	elif ! grep -q '^vsx: ' "$T/err"; then
+	elif [ "${e_mode#*v}" != "$e_mode" ] && ! grep -q '^vsx: ' "$T/err"; then
 		fail "$LAST: no 'vsx: ' message on stderr, got: $(head -c 300 "$T/err")"
+	elif [ "${e_mode#*E}" != "$e_mode" ]; then
+		grep -qE -- "$e_msg" "$T/err" ||
+			fail "$LAST: stderr does not match /$e_msg/, got: $(head -c 300 "$T/err")"
 	elif ! grep -qF -- "$e_msg" "$T/err"; then
 		fail "$LAST: stderr lacks '$e_msg', got: $(head -c 300 "$T/err")"
 	fi
 }
 
+# err STATUS MESSAGE ARGS...: vsx exits STATUS, prints nothing on stdout
+# and a 'vsx: ' line on stderr that contains MESSAGE (a fixed string)
+err() { err_check Fv "$@"; }
+
 # err_re STATUS ERE ARGS...: as err, MESSAGE an extended regular expression
-err_re() {
-	e_st=$1
-	e_msg=$2
-	shift 2
-	run "$@"
-	NCHECK=$((NCHECK + 1))
-	if [ "$RC" -ne "$e_st" ]; then
-		fail "$LAST: exit status $RC, want $e_st (stderr: $(head -c 300 "$T/err"))"
-	elif [ -s "$T/out" ]; then
-		fail "$LAST: printed on stdout on error: $(head -c 200 "$T/out")"
-	elif ! grep -qE -- "$e_msg" "$T/err"; then
-		fail "$LAST: stderr does not match /$e_msg/, got: $(head -c 300 "$T/err")"
-	fi
-}
+err_re() { err_check E "$@"; }
 
 # val KEY [FILE]: the value of KEY in a report (default: the last output)
 val() {

@@ -180,31 +180,34 @@ wait_for() {
 	poll "$1" "${3:-$POLL}" has "$2"
 }
 
-# see NAME DESC STRING [SECONDS]: a check that the screen shows STRING
-see() {
+# check_screen NAME SECONDS MESSAGE COMMAND...: a check that COMMAND (has,
+# has_re, lacks and their argument, ...) holds of the screen within
+# SECONDS; else MESSAGE fails, with the screen
+check_screen() {
+	cs_name=$1
+	cs_secs=$2
+	cs_msg=$3
+	shift 3
 	NCHECK=$((NCHECK + 1))
-	poll "$1" "${4:-$POLL}" has "$3" && return 0
-	fail "$2: the screen does not show '$3'"
+	poll "$cs_name" "$cs_secs" "$@" && return 0
+	fail "$cs_msg"
 	dump
 	return 1
+}
+
+# see NAME DESC STRING [SECONDS]: a check that the screen shows STRING
+see() {
+	check_screen "$1" "${4:-$POLL}" "$2: the screen does not show '$3'" has "$3"
 }
 
 # see_re NAME DESC ERE [SECONDS]: a check that a line matches ERE
 see_re() {
-	NCHECK=$((NCHECK + 1))
-	poll "$1" "${4:-$POLL}" has_re "$3" && return 0
-	fail "$2: no line of the screen matches /$3/"
-	dump
-	return 1
+	check_screen "$1" "${4:-$POLL}" "$2: no line of the screen matches /$3/" has_re "$3"
 }
 
 # unseen NAME DESC STRING [SECONDS]: a check that STRING is (or soon is) gone
 unseen() {
-	NCHECK=$((NCHECK + 1))
-	poll "$1" "${4:-$POLL}" lacks "$3" && return 0
-	fail "$2: the screen still shows '$3'"
-	dump
-	return 1
+	check_screen "$1" "${4:-$POLL}" "$2: the screen still shows '$3'" lacks "$3"
 }
 
 # line_re LINE ERE: whether screen line LINE (1 = top, -1 = bottom) matches
@@ -219,11 +222,8 @@ line_re() {
 
 # no_slider NAME DESC KEY: the slider panel has no KEY slider
 no_slider() {
-	NCHECK=$((NCHECK + 1))
-	poll "$1" "$POLL" sh -c '! grep -qE "^(> |  )$0 +[-0-9]" "$1"' "$3" "$T/screen" && return 0
-	fail "$2: the slider panel shows $3"
-	dump
-	return 1
+	check_screen "$1" "$POLL" "$2: the slider panel shows $3" \
+		sh -c '! grep -qE "^(> |  )$0 +[-0-9]" "$1"' "$3" "$T/screen"
 }
 
 # sync NAME: waits until the keys sent so far are handled (on the main
