@@ -99,9 +99,10 @@ static const struct {
 	  "usage: vsx plot KIND [PRESET] [-s KEY=VALUE]... [--width W] [--height H] [--ascii]\n"
 	  "                [--color | --no-color] [--key k_s|k_pi|k_po|k_p] [--metric KEY]\n"
 	  "                [--svg FILE]\n"
+	  "       vsx plot spectrum [PRESET] [-s KEY=VALUE]... --format tsv|csv\n"
 	  "Prints the picture the explorer draws: KIND bode, modes, power, map, laws,\n"
 	  "drive (the motor's torque over its speed against its limits) or spectrum\n"
-	  "(harmonics of q_o, tau_o, tau_i),\n"
+	  "(harmonics of q_o, tau_o, tau_i as stems; --format prints their table),\n"
 	  "sized to the terminal or W x H (default 80 x 24 when not a terminal). Braille\n"
 	  "in a UTF-8 locale, ASCII with --ascii or otherwise; colour on a terminal unless\n"
 	  "NO_COLOR is set. --key: the stiffness the power and laws pictures vary.\n"
@@ -109,8 +110,8 @@ static const struct {
 	  "p_avg_w; p_peak_w p_pos_w p_elec_w p_joule_w tau_rms_nm tau_peak_nm\n"
 	  "qd_peak_rads i_rms_a i_peak_a u_peak_v).\n"
 	  "--svg FILE (- for standard output): the same picture as an SVG file for slides\n"
-	  "and documents, W x H cells (default 100 x 30) of 8 x 16 px, braille dots drawn\n"
-	  "as dots, in colour unless --no-color.\n" },
+	  "and documents, W x H cells (default 100 x 30) of 8 x 16 px, the curves as lines\n"
+	  "through their data, the map on the viridis scale, in colour unless --no-color.\n" },
 	{ "batch",
 	  "usage: vsx batch PRESET... [-o DIR] [--format tsv|csv]\n"
 	  "Runs the [output] section of each preset (outputs = report, bode, map, laws;\n"

@@ -49,9 +49,11 @@ static const step steps[] = {
 	  "further, and the antiresonance comes close to the second natural frequency." },
 	{ "fig2a-sea", NULL, 1, "k_s", "Mode shapes",
 	  "How the two inertias move at each natural frequency. In mode 1 they swing in phase "
-	  "(u1 > 0); in mode 2 in antiphase (u2 < 0). The blocks swing as in each mode." },
+	  "(u1 > 0); in mode 2 in antiphase (u2 < 0). The chains swing as in each mode, under "
+	  "their rest positions." },
 	{ "fig6a-sea", NULL, 3, "k_s", "SEA power over frequency and stiffness (Fig. 6a)",
-	  "Average motor power for a 10 deg sine, light = low. The valleys follow the adjustment "
+	  "Average motor power for a 10 deg sine: the denser the shade, the more power (the bar "
+	  "under the map gives the values). The valleys follow the adjustment "
 	  "laws drawn over the map: tune k_s so that the antiresonance or the second natural "
 	  "frequency matches the motion. Dots mark where the SEA needs as much power as a "
 	  "direct drive." },

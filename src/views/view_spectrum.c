@@ -77,7 +77,7 @@ void vsx_view_spectrum(const vsx_view *a, vsx_grid *g)
 	snprintf(title, sizeof title, "harmonics at %.4g Hz", a->p->freq_hz);
 	int mode = a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII;
 	double x1 = (last + 0.5) * a->p->freq_hz, side = 0.12 * a->p->freq_hz;
-	int h1 = g->rows >= 16 ? g->rows * 2 / 5 : g->rows;
+	int h1 = g->rows >= 16 ? (g->rows * 2 / 5 > 10 ? g->rows * 2 / 5 : g->rows / 2) : g->rows;
 	/* both panels take a label column of 5, so that their axes line up */
 	vsx_plot_spec s = { title, "f [Hz]", "deg", 0, x1, NAN, NAN, 0, 1, mode, a->color, 5, 0,
 			    1, 0 };
