@@ -139,6 +139,21 @@ int tour_go(app *a, int k)
 	return TUI_RECOMPUTE;
 }
 
+/* whether the blank at t[n] sits between a number and its unit ("0 Hz",
+ * "40 dB per decade"), which stay on one line */
+static int unit_follows(const char *t, int n)
+{
+	static const char *const units[] = { "Hz", "dB", "deg", "Nm", "W", "rad", "s" };
+	if (n < 1 || t[n - 1] < '0' || t[n - 1] > '9')
+		return 0;
+	for (size_t k = 0; k < sizeof units / sizeof *units; k++) {
+		size_t len = strlen(units[k]);
+		if (!strncmp(t + n + 1, units[k], len) && strchr(" /.,;:)", t[n + 1 + len]))
+			return 1;
+	}
+	return 0;
+}
+
 /* the next line of t wrapped at width; returns its length */
 static int wrap(const char *t, int width)
 {
@@ -146,7 +161,7 @@ static int wrap(const char *t, int width)
 	if (n <= width)
 		return n;
 	n = width;
-	while (n > 0 && t[n] != ' ')
+	while (n > 0 && (t[n] != ' ' || unit_follows(t, n)))
 		n--;
 	return n ? n : width;
 }

@@ -90,6 +90,23 @@ readout_is s "80x24: step 4 readout" presets/fig2b-pea.preset
 keys s q
 exited s "80x24: q" 0
 
+# --- every step's text keeps a number with its unit on one line ("0 Hz",
+# not "0" at a line's end and "Hz" at the next one's start), at widths
+# where the words fell that way (100: "0 / Hz", 84: in the PEA's step)
+for size in 100x30 84x24; do
+	start w $size $U $X --tour
+	for k in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16; do
+		[ "$k" -gt 1 ] && keys w n
+		see w "$size: step $k" "Tour $k/16:"
+		NCHECK=$((NCHECK + 1))
+		awk '/ Tour [0-9]+\/16:/ { box = 1; next }
+			box && prev ~ /[0-9]$/ && $0 ~ /^ (Hz|dB|deg|Nm|W|rad|s)([ \/.,;:)]|$)/ { bad = 1 }
+			{ prev = $0 } END { exit bad }' "$T/screen" ||
+			{ fail "$size, step $k: a number and its unit on two lines"; dump; }
+	done
+	stop w
+done
+
 # --- without the shipped presets: a message, the explorer runs on --------------
 # (from an empty folder; skipped where the installed ones exist)
 if [ -d /usr/local/share/vsx/presets ] || [ -d /usr/share/vsx/presets ]; then
