@@ -38,8 +38,9 @@ void vsx_view_laws(const vsx_view *a, vsx_grid *g)
 	vsx_plot *p = vsx_plot_alloc(g->cols, g->rows, &s);
 	if (!p)
 		return;
-	/* the pea has no f_n2 and no f_a */
-	vsx_plot_series(p, n, k, f1, VSX_COL_CYAN, "f_n1");
+	/* the pea has no f_n2 and no f_a: its one natural frequency is f_n, as
+	 * in the Bode pane */
+	vsx_plot_series(p, n, k, f1, VSX_COL_CYAN, isnan(f2[0]) ? "f_n" : "f_n1");
 	if (!isnan(f2[0]))
 		vsx_plot_series(p, n, k, f2, VSX_COL_YELLOW, "f_n2");
 	if (!isnan(fa[0]))

@@ -490,6 +490,14 @@ PY
 )
 [ -z "$res" ] || fail "plot modes input_inertia=off: $res"
 
+# the PEA's one natural frequency is f_n in the Bode and the Laws legends
+for kind in bode laws; do
+	ok plot $kind -s topology=pea --ascii --width 80 --height 20
+	NCHECK=$((NCHECK + 1))
+	grep -q ' f_n\( \|$\)' "$T/out" && ! grep -q 'f_n1' "$T/out" ||
+		fail "plot $kind pea: not f_n in the legend: $(grep -n 'f_n' "$T/out")"
+done
+
 # ASCII marker lines are drawn as their legend shows them: ':' down a
 # vline (under its tag on the top frame), '- - -' along an hline
 "$VSX" plot bode --ascii --width 80 --height 40 >"$T/a.txt"
