@@ -49,9 +49,11 @@ static const step steps[] = {
 	  "further, and the antiresonance comes close to the second natural frequency." },
 	{ "fig2a-sea", NULL, 1, "k_s", "Mode shapes",
 	  "How the two inertias move at each natural frequency. In mode 1 they swing in phase "
-	  "(u1 > 0); in mode 2 in antiphase (u2 < 0). The blocks swing as in each mode." },
+	  "(u1 > 0); in mode 2 in antiphase (u2 < 0). The chains swing as in each mode, under "
+	  "their rest positions." },
 	{ "fig6a-sea", NULL, 3, "k_s", "SEA power over frequency and stiffness (Fig. 6a)",
-	  "Average motor power for a 10 deg sine, light = low. The valleys follow the adjustment "
+	  "Average motor power for a 10 deg sine: the denser the shade, the more power (the bar "
+	  "under the map gives the values). The valleys follow the adjustment "
 	  "laws drawn over the map: tune k_s so that the antiresonance or the second natural "
 	  "frequency matches the motion. Dots mark where the SEA needs as much power as a "
 	  "direct drive." },
@@ -137,6 +139,21 @@ int tour_go(app *a, int k)
 	return TUI_RECOMPUTE;
 }
 
+/* whether the blank at t[n] sits between a number and its unit ("0 Hz",
+ * "40 dB per decade"), which stay on one line */
+static int unit_follows(const char *t, int n)
+{
+	static const char *const units[] = { "Hz", "dB", "deg", "Nm", "W", "rad", "s" };
+	if (n < 1 || t[n - 1] < '0' || t[n - 1] > '9')
+		return 0;
+	for (size_t k = 0; k < sizeof units / sizeof *units; k++) {
+		size_t len = strlen(units[k]);
+		if (!strncmp(t + n + 1, units[k], len) && strchr(" /.,;:)", t[n + 1 + len]))
+			return 1;
+	}
+	return 0;
+}
+
 /* the next line of t wrapped at width; returns its length */
 static int wrap(const char *t, int width)
 {
@@ -144,7 +161,7 @@ static int wrap(const char *t, int width)
 	if (n <= width)
 		return n;
 	n = width;
-	while (n > 0 && t[n] != ' ')
+	while (n > 0 && (t[n] != ' ' || unit_follows(t, n)))
 		n--;
 	return n ? n : width;
 }

@@ -34,12 +34,13 @@ void vsx_view_laws(const vsx_view *a, vsx_grid *g)
 	char xl[64];
 	snprintf(xl, sizeof xl, "%s [%s]", sl->pi->name, sl->pi->unit);
 	vsx_plot_spec s = { "characteristic frequencies", xl, "Hz", sl->lo, sl->hi, 0, NAN, 0, 0,
-			    a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII, a->color, 0, 0 };
+			    a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII, a->color, 0, 0, 0, 0 };
 	vsx_plot *p = vsx_plot_alloc(g->cols, g->rows, &s);
 	if (!p)
 		return;
-	/* the pea has no f_n2 and no f_a */
-	vsx_plot_series(p, n, k, f1, VSX_COL_CYAN, "f_n1");
+	/* the pea has no f_n2 and no f_a: its one natural frequency is f_n, as
+	 * in the Bode pane */
+	vsx_plot_series(p, n, k, f1, VSX_COL_CYAN, isnan(f2[0]) ? "f_n" : "f_n1");
 	if (!isnan(f2[0]))
 		vsx_plot_series(p, n, k, f2, VSX_COL_YELLOW, "f_n2");
 	if (!isnan(fa[0]))

@@ -118,12 +118,13 @@ static void test_shades(void **state)
 	assert_int_equal(vsx_grid_alloc(&g, 2, 1), 0);
 	/* a shade block by itself: a filled cell at its opacity (2 quarters) */
 	vsx_grid_text(&g, 0, 0, "\xe2\x96\x92", 0, 0);
-	/* a dot drawn over the heat map: the level under it first, then the dot */
+	/* a dot drawn over the heat map: the value under it first (shade 255:
+	 * the top of the scale, viridis #fde725), then the dot */
 	vsx_grid_text(&g, 1, 0, "\xe2\xa0\x81", VSX_COL_GREEN, 0);
 	g.cells[1].shade = 255;
 	char *s = svg_of(&g, 1);
 	assert_non_null(strstr(s, "<rect x=\"0\" y=\"0\" width=\"8\" height=\"16\" fill=\"#1a1a1a\" fill-opacity=\"0.5\"/>"));
-	char *r = strstr(s, "<rect x=\"8\" y=\"0\" width=\"8\" height=\"16\" fill=\"#1a1a1a\" fill-opacity=\"1\"/>");
+	char *r = strstr(s, "<rect x=\"8\" y=\"0\" width=\"8\" height=\"16\" fill=\"#fde725\"/>");
 	char *c = strstr(s, "<circle cx=\"10\" cy=\"2\" r=\"1.3\" fill=\"#1e8449\"/>");
 	assert_non_null(r);
 	assert_non_null(c);
@@ -133,12 +134,40 @@ static void test_shades(void **state)
 	vsx_grid_free(&g);
 }
 
+/* cells a recorded drawing shows (VSX_ATTR_VEC) are left to it: no dots,
+ * lines or text of theirs; a recorded grid's vectors come on top */
+static void test_vec_cells(void **state)
+{
+	(void)state;
+	vsx_grid g;
+	assert_int_equal(vsx_grid_alloc(&g, 4, 1), 0);
+	vsx_grid_text(&g, 0, 0, "\xe2\xa3\xbf", 0, VSX_ATTR_VEC);       /* braille */
+	vsx_grid_text(&g, 1, 0, "\xe2\x94\x80", 0, VSX_ATTR_VEC);       /* box */
+	vsx_grid_text(&g, 2, 0, "o", 0, VSX_ATTR_VEC);
+	vsx_grid_text(&g, 3, 0, "z", 0, 0);
+	char *s = svg_of(&g, 1);
+	assert_int_equal(count(s, "<circle"), 0);
+	assert_int_equal(count(s, "<line"), 0);
+	assert_int_equal(count(s, "<text"), 1);
+	assert_non_null(strstr(s, ">z</text>"));
+	free(s);
+	/* printing ignores the flag */
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *fp = open_memstream(&buf, &len);
+	assert_int_equal(vsx_grid_print(&g, fp, 1), 0);
+	fclose(fp);
+	assert_string_equal(buf, "\xe2\xa3\xbf\xe2\x94\x80oz\n");
+	free(buf);
+	vsx_grid_free(&g);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_frame_and_size), cmocka_unit_test(test_braille_dots),
 		cmocka_unit_test(test_box_lines),      cmocka_unit_test(test_text_runs),
-		cmocka_unit_test(test_shades),
+		cmocka_unit_test(test_shades),	       cmocka_unit_test(test_vec_cells),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
