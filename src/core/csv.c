@@ -1,12 +1,11 @@
 #include <ctype.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "csv.h"
+#include "infile.h"
 #include "vsx/num.h"
 #include "vsx/traj.h"
 
@@ -251,19 +250,14 @@ static double resolution(const double *q, double *work, int n)
 int vsx_csv_read(const char *path, vsx_csv *c, vsx_err *e)
 {
 	memset(c, 0, sizeof *c);
-	struct stat sb;
-	if (stat(path, &sb))
-		return vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno));
-	if (!S_ISREG(sb.st_mode))
-		return vsx_err_set(e, VSX_EIO, "%s: not a regular file (a CSV of one period of q_o)", path);
-	if (sb.st_size > VSX_TRAJ_MAX_BYTES)
-		return vsx_err_set(e, VSX_ELIMIT, "%s: %lld bytes, more than the %d MiB a trajectory file may have",
-				   path, (long long)sb.st_size, VSX_TRAJ_MAX_BYTES >> 20);
-	FILE *fp = fopen(path, "rb");
+	long long size;
+	int status;
+	FILE *fp = vsx_infile_open(path, "a trajectory file", " (a CSV of one period of q_o)",
+				   VSX_TRAJ_MAX_BYTES, "64 MiB", &size, e, &status);
 	if (!fp)
-		return vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno));
+		return status;
 	/* read at most one byte over the limit: the file may have grown */
-	size_t cap = (size_t)sb.st_size + 2, len = 0;
+	size_t cap = (size_t)size + 2, len = 0;
 	if (cap > (size_t)VSX_TRAJ_MAX_BYTES + 2)
 		cap = (size_t)VSX_TRAJ_MAX_BYTES + 2;
 	char *buf = malloc(cap);

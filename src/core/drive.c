@@ -184,7 +184,8 @@ static void lin_poly(const lin *f, const double ct[NLOC], const double cv[NLOC],
 
 /* the root in (lo, 1] of the polynomial cf (u units of its segment)
  * whose value at lo is ylo and at 1 yhi, of the other sign; safeguarded
- * Newton from the secant's root */
+ * Newton from the secant's root. Unlike locpoly's root01 a zero at lo
+ * comes back just after lo, so that the sweep takes it as a crossing */
 static double root_in(const double cf[NLOC], double lo, double ylo, double yhi)
 {
 	double a = lo, b = 1, u = lo + (1 - lo) * ylo / (ylo - yhi);

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "infile.h"
 #include "vsx/map.h"
 #include "vsx/num.h"
 #include "vsx/preset.h"
@@ -302,19 +303,11 @@ static const char *const sections[] = { "model", "stiffness", "damping", "trajec
 int vsx_preset_read(const char *path, vsx_params *p, vsx_output *out, vsx_preset_info *info,
 		    vsx_err *e)
 {
-	struct stat st;
-	if (stat(path, &st))
-		return vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno));
-	if (S_ISDIR(st.st_mode))
-		return vsx_err_set(e, VSX_EIO, "%s: is a directory, not a preset", path);
-	if (!S_ISREG(st.st_mode))
-		return vsx_err_set(e, VSX_EIO, "%s: not a regular file", path);
-	if (st.st_size > VSX_PRESET_MAX_BYTES)
-		return vsx_err_set(e, VSX_ELIMIT, "%s: %lld bytes, more than the %d KiB a preset may have",
-				   path, (long long)st.st_size, VSX_PRESET_MAX_BYTES >> 10);
-	FILE *fp = fopen(path, "r");
+	int status;
+	FILE *fp = vsx_infile_open(path, "a preset", "", VSX_PRESET_MAX_BYTES, "1024 KiB", NULL, e,
+				   &status);
 	if (!fp)
-		return vsx_err_set(e, VSX_EIO, "%s: %s", path, strerror(errno));
+		return status;
 	reader r;
 	memset(&r, 0, sizeof r);
 	r.fp = fp;

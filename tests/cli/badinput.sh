@@ -330,8 +330,8 @@ dir-laws       | - | laws @/dir.preset | @/dir\.preset: is a directory
 dir-batch      | - | batch @/dir.preset | @/dir\.preset: is a directory
 dir-plot       | - | plot map @/dir.preset | @/dir\.preset: is a directory
 dir-tui        | - | @/dir.preset | @/dir\.preset: is a directory
-dir-csv        | - | report -s trajectory=file -s trajectory_file=@/dir.csv | @/dir\.csv: not a regular file
-dir-csv-preset | - | report @/dirp.preset | @/dir\.csv: not a regular file
+dir-csv        | - | report -s trajectory=file -s trajectory_file=@/dir.csv | @/dir\.csv: is a directory, not a trajectory file$
+dir-csv-preset | - | report @/dirp.preset | @/dir\.csv: is a directory, not a trajectory file$
 dir-second     | - | batch @/onep.preset @/dir.preset | @/(one\.csv|dir\.preset)
 # an unreadable file
 locked-report  | nonroot | report @/locked.preset | @/locked\.preset: Permission denied$
