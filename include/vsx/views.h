@@ -7,6 +7,7 @@
 #include "vsx/canvas.h"
 #include "vsx/map.h"
 #include "vsx/metric.h"
+#include "vsx/plot.h"
 #include "vsx/report.h"
 
 typedef struct {
@@ -17,6 +18,13 @@ typedef struct {
 	double phase;                     /* animation phase of the modes view, rad */
 	int paused;                       /* modes view: 1 paused, 0 running, -1 still picture */
 	vsx_metric metric;                /* drawn by the power and map views */
+	/* (Added.) A pinned state to compare with: its curves drawn as
+	 * ghosts (vsx_view_ghost) beside the live ones; NULL: none. */
+	const vsx_params *pin_p;
+	const vsx_report *pin_r;          /* vsx_report_compute(pin_p) */
+	/* (Added.) A cursor on the x axis, drawn as a line at x = cursor */
+	int cursor_on;
+	double cursor;
 } vsx_view;
 
 /* Whether the power and map views can draw metric k: one that depends
@@ -37,6 +45,12 @@ void vsx_view_laws(const vsx_view *v, vsx_grid *g);
  * springs and for the direct drive through the same drive, against
  * the limits that are set (drive.h). */
 void vsx_view_drive(const vsx_view *v, vsx_grid *g);
+/* The motion over one period (vsx/motion.h, vsx/drive.h): q_o and
+ * q_i, tau_i, the power P(t) with its negative part shaded, the motor's
+ * current and voltage, the direct drive's torque, power, current and
+ * voltage beside them; as many of these stacked plots as the height
+ * holds (power first, then torque, angles, current, voltage). */
+void vsx_view_time(const vsx_view *v, vsx_grid *g);
 /* harmonic amplitudes of q_o, tau_o and tau_i over frequency */
 void vsx_view_spectrum(const vsx_view *v, vsx_grid *g);
 
@@ -48,5 +62,14 @@ void vsx_view_spectrum(const vsx_view *v, vsx_grid *g);
 void vsx_view_map_grid(const vsx_view *v, int cols, int rows, vsx_axis ax[2], vsx_params *base);
 /* m NULL: the status text is shown instead of the map. */
 void vsx_view_map(const vsx_view *v, const vsx_map *m, const char *status, vsx_grid *g);
+
+/* (Added.) A curve of the pinned state: the live curve's colour,
+ * dashed (every fourth point left out), labelled "pin LABEL", so that
+ * it has a glyph and a legend entry of its own also in monochrome and
+ * ASCII. */
+void vsx_view_ghost(vsx_plot *pl, int n, const double *x, const double *y, int color,
+		    const char *label);
+/* The cursor's line, when v has one on */
+void vsx_view_cursor(const vsx_view *v, vsx_plot *pl);
 
 #endif

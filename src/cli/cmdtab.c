@@ -32,11 +32,12 @@ const cli_option cli_options[] = {
 const size_t cli_noptions = sizeof cli_options / sizeof cli_options[0];
 
 /* the options of vsx itself, before a command */
-const char *const cli_global_options[] = { "--help", "-h", "--version", "--tour" };
+const char *const cli_global_options[] = { "--help", "-h", "--version", "--tour", "--theme",
+					    "--no-mouse" };
 const size_t cli_nglobal_options = sizeof cli_global_options / sizeof cli_global_options[0];
 
 const char *const cli_plot_kinds[] = { "bode", "modes", "power", "map", "laws", "drive",
-				       "spectrum" };
+				       "spectrum", "time" };
 const size_t cli_nplot_kinds = sizeof cli_plot_kinds / sizeof cli_plot_kinds[0];
 
 const char *const cli_formats[2] = { "tsv", "csv" };

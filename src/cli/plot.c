@@ -61,7 +61,8 @@ int cmd_plot(int argc, char **argv)
 			help_command("plot", stdout);
 			return CLI_OK;
 		}
-		return cli_error("plot: name a picture: bode, modes, power, map, laws, drive or spectrum");
+		return cli_error("plot: name a picture: bode, modes, power, map, laws, drive, spectrum "
+				 "or time");
 	}
 	int kind = -1;
 	for (size_t k = 0; k < cli_nplot_kinds; k++)
@@ -70,7 +71,7 @@ int cmd_plot(int argc, char **argv)
 	char hint[VSX_SUGGEST_BUF];
 	if (kind < 0)
 		return cli_error("plot: unknown picture '%s' (bode, modes, power, map, laws, drive, "
-				 "spectrum)%s",
+				 "spectrum, time)%s",
 				 argv[0], vsx_suggest_list(argv[0], cli_plot_kinds, cli_nplot_kinds, hint,
 							   sizeof hint));
 	cli_args a;
@@ -87,7 +88,8 @@ int cmd_plot(int argc, char **argv)
 	if (a.metric >= 0 && !metric)
 		return cli_error("plot: --metric applies to the power and map pictures, not %s", a.kind);
 	/* bode, modes and laws draw nothing of the motion but its frequency */
-	int moves = metric || !strcmp(a.kind, "spectrum") || !strcmp(a.kind, "drive");
+	int moves = metric || !strcmp(a.kind, "spectrum") || !strcmp(a.kind, "drive") ||
+		    !strcmp(a.kind, "time");
 	if (moves && (st = cli_trajectory(&a.p)))
 		return st;
 	/* a picture for a file: its own size and colours, braille whatever
@@ -115,8 +117,9 @@ int cmd_plot(int argc, char **argv)
 	char why[64];
 	if (vsx_param_unused_why(&a.p, stiff, why, sizeof why))
 		return cli_error("plot: %s has no effect %s", stiff->name, why);
-	vsx_view v = { &a.p, &r, braille, color, stiff, 1.5707963267948966, -1,
-		       a.metric >= 0 ? (vsx_metric)a.metric : VSX_MET_P_AVG };
+	vsx_view v = { .p = &a.p, .r = &r, .braille = braille, .color = color, .stiffness = stiff,
+		       .phase = 1.5707963267948966, .paused = -1,
+		       .metric = a.metric >= 0 ? (vsx_metric)a.metric : VSX_MET_P_AVG };
 	vsx_grid g;
 	if (vsx_grid_alloc(&g, w, h))
 		return cli_error("plot: out of memory");
@@ -140,6 +143,7 @@ int cmd_plot(int argc, char **argv)
 	}
 	case 4: vsx_view_laws(&v, &g); break;
 	case 5: vsx_view_drive(&v, &g); break;
+	case 7: vsx_view_time(&v, &g); break;
 	default: vsx_view_spectrum(&v, &g); break;
 	}
 	if (st == CLI_OK)

@@ -12,7 +12,7 @@
 #include "vsx/text.h"
 #include "vsx/traj.h"
 
-int vsx_tui_main(const char *preset, int tour);
+int vsx_tui_main(const char *preset, int tour, const char *theme, int mouse);
 
 static volatile sig_atomic_t stop_flag, tstp_flag, cont_flag;
 
@@ -41,31 +41,22 @@ static int term_is(const char *t, const char *const *names)
 	return 0;
 }
 
-/* KEY_RESIZE is handled here, everything else by the screen */
+/* KEY_RESIZE is handled here, everything else by the prompt or the screen */
 static int dispatch(app *a, int ch)
 {
 	if (ch == KEY_RESIZE) {
 		getmaxyx(stdscr, a->rows, a->cols);
-		return TUI_REDRAW;
+		return TUI_HANDLED;
 	}
-	if (a->prompt != PROMPT_NONE)
+	if (prompt_active())
 		return prompt_key(a, ch);
 	return a->scr->key(a, ch);
-}
-
-/* mode 1002 (motion with a button held): ncurses does not know of it */
-static void drag_mode(int drag, int on)
-{
-	if (drag) {
-		fputs(on ? "\033[?1002h" : "\033[?1002l", stdout);
-		fflush(stdout);
-	}
 }
 
 /* ^Z: the terminal as the shell had it, stopped; after fg (or any
  * SIGCONT, also after a SIGSTOP from outside) the explorer's modes and
  * the whole screen again */
-static void suspend_resume(int drag)
+static void suspend_resume(const app *a)
 {
 	if (tstp_flag) {
 		struct sigaction dfl, ours;
@@ -73,7 +64,7 @@ static void suspend_resume(int drag)
 		dfl.sa_handler = SIG_DFL;
 		sigemptyset(&dfl.sa_mask);
 		tstp_flag = 0;
-		drag_mode(drag, 0);
+		mouse_release(a);
 		endwin();
 		/* stopped as ^Z stops a program, so the shell says Stopped */
 		sigaction(SIGTSTP, &dfl, &ours);
@@ -84,20 +75,47 @@ static void suspend_resume(int drag)
 	endwin(); /* and refresh: every mode ncurses sets, set again */
 	refresh();
 	clearok(curscr, TRUE);
-	drag_mode(drag, 1);
+	mouse_apply(a);
 }
 
+/* the last frame showed the Modes pane, running */
 static int animating(const app *a)
 {
-	return a->scr == &screen_main && !a->paused && a->modes_shown;
+	if (a->scr != &screen_main || a->paused)
+		return 0;
+	for (int k = 0; k < a->lay.npanes; k++)
+		if (a->lay.pane[k].which == 1)
+			return 1;
+	return 0;
 }
 
-int vsx_tui_main(const char *preset, int tour)
+/* a frame: what is stale recomputed, the layout, the maps it needs
+ * started; 1 when a map still computes */
+static int frame(app *a)
+{
+	int pending = 0;
+	app_settle(a);
+	if (a->scr == &screen_main) {
+		layout_main(a, &a->lay);
+		pending = panes_prepare(a, &a->lay);
+	} else {
+		a->lay.npanes = 0;
+	}
+	erase();
+	a->scr->draw(a);
+	refresh();
+	return pending;
+}
+
+int vsx_tui_main(const char *preset, int tour, const char *theme, int mouse)
 {
 	vsx_params p;
 	vsx_err e;
 	vsx_params_default(&p);
 	char note[256];
+	int th = theme ? theme_find(theme) : THEME_AUTO;
+	if (th < 0)
+		return cli_error("--theme must be auto, dark, light or mono, got '%s'", theme);
 	if (preset && vsx_preset_read(preset, &p, NULL, NULL, &e))
 		return cli_error("%s", e.msg);
 	if (vsx_traj_check(&p, 1, note, sizeof note, &e))
@@ -113,6 +131,9 @@ int vsx_tui_main(const char *preset, int tour)
 	static app a; /* large: undo ring */
 	app_init(&a, &p);
 	a.preset_path = preset;
+	const char *nc = getenv("NO_COLOR");
+	a.theme = !theme && nc && nc[0] ? THEME_MONO : th; /* a theme asked for wins */
+	a.mouse = mouse;
 	static const char *const ascii_terms[] = { "vt", "linux", "ansi", "cons", NULL };
 	a.utf8 = vsx_text_utf8_locale();
 	a.braille = a.utf8 && !term_is(term, ascii_terms);
@@ -149,57 +170,53 @@ int vsx_tui_main(const char *preset, int tour)
 	keypad(stdscr, TRUE);
 	curs_set(0);
 	set_escdelay(25);
-	blit_init_colors(&a);
-	mousemask(BUTTON1_PRESSED | BUTTON1_RELEASED | BUTTON1_CLICKED | REPORT_MOUSE_POSITION, NULL);
+	a.has_colors = has_colors();
+	theme_apply(&a);
 	mouseinterval(0);
 	/* xterm-like terminals report motion with a button held only in
 	 * mode 1002: that is what makes a slider draggable */
 	static const char *const drag_terms[] = { "xterm", "screen", "tmux", "rxvt", "alacritty",
 						  "foot", "kitty", NULL };
-	int drag = term_is(term, drag_terms);
-	drag_mode(drag, 1);
+	a.drag = term_is(term, drag_terms);
+	mouse_apply(&a);
 	getmaxyx(stdscr, a.rows, a.cols);
 	if (tour)
-		tour_go(&a, 0), app_recompute(&a);
+		tour_go(&a, 0);
 
-	int redraw = 1;
+	int redraw = 1, pending = 0;
 	while (!stop_flag) {
 		if (tstp_flag || cont_flag) {
-			suspend_resume(drag);
+			suspend_resume(&a);
 			redraw = 1;
 		}
-		if (redraw) {
-			a.modes_shown = 0;
-			a.map_pending = 0;
-			erase();
-			a.scr->draw(&a);
-			refresh();
-			redraw = 0;
-		}
+		if (redraw)
+			pending = frame(&a);
+		redraw = 0;
 		/* a frame that showed a map computing needs one more */
-		int busy = animating(&a) || a.job.running || a.map_pending;
-		timeout(busy ? 60 : 250);
+		int anim = animating(&a), busy = anim || a.job.running || pending;
+		timeout(a.sweep.on ? SWEEP_MS : busy ? 60 : 250);
 		int ch = getch();
 		if (ch == ERR) {
-			if (animating(&a))
+			if (anim)
 				a.anim_phase += 0.35;
-			redraw = busy;
+			if (a.sweep.on)
+				sweep_tick(&a);
+			redraw = busy || a.sweep.on;
 			continue;
 		}
+		/* keys that came faster than the work: handled one after the
+		 * other, each on the state the one before left, drawn once */
 		int mask = dispatch(&a, ch);
-		/* keys that came faster than the work coalesce into one recompute */
 		timeout(0);
 		while (!(mask & TUI_QUIT) && (ch = getch()) != ERR)
 			mask |= dispatch(&a, ch);
 		if (mask & TUI_QUIT)
 			break;
-		if (mask & TUI_RECOMPUTE)
-			app_recompute(&a);
 		redraw = 1;
 	}
 	mapjob_stop(&a.job);
-	drag_mode(drag, 0);
+	mouse_release(&a);
 	endwin();
-	free(a.presets);
+	open_free();
 	return stop_flag ? 128 + stop_flag : 0;
 }

@@ -1,38 +1,9 @@
 /* vsx_grid and text to the ncurses screen */
 #include <curses.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "tui.h"
 #include "vsx/text.h"
-
-void blit_init_colors(app *a)
-{
-	const char *nc = getenv("NO_COLOR");
-	a->color = has_colors() && !(nc && nc[0]);
-	if (!a->color)
-		return;
-	start_color();
-	use_default_colors();
-	static const short map[VSX_NCOLORS] = { -1, COLOR_RED, COLOR_GREEN, COLOR_YELLOW,
-						COLOR_BLUE, COLOR_MAGENTA, COLOR_CYAN, COLOR_WHITE };
-	for (int c = 1; c < VSX_NCOLORS && c < COLOR_PAIRS; c++)
-		init_pair((short)c, map[c], -1);
-}
-
-static attr_t attrs(const app *a, int fg, unsigned attr)
-{
-	attr_t at = A_NORMAL;
-	if (a->color && fg > 0 && fg < VSX_NCOLORS)
-		at |= COLOR_PAIR(fg);
-	if (attr & VSX_ATTR_BOLD)
-		at |= A_BOLD;
-	if (attr & VSX_ATTR_REVERSE)
-		at |= A_REVERSE;
-	if (attr & VSX_ATTR_DIM)
-		at |= A_DIM;
-	return at;
-}
 
 void blit_grid(const app *a, const vsx_grid *g, int row0, int col0)
 {
@@ -47,7 +18,7 @@ void blit_grid(const app *a, const vsx_grid *g, int row0, int col0)
 			const vsx_cell *cell = &g->cells[r * g->cols + c];
 			if (!cell->text[0])
 				continue;
-			attr_t at = attrs(a, cell->fg, cell->attr);
+			attr_t at = (attr_t)theme_attr(a, cell->fg, cell->attr);
 			attron(at);
 			mvaddstr(y, x, cell->text);
 			attroff(at);
@@ -71,7 +42,7 @@ void blit_text(const app *a, int row, int col, int width, const char *s, int fg,
 		vsx_utf8_next(end, &len);
 		end += len;
 	}
-	attr_t at = attrs(a, fg, attr);
+	attr_t at = (attr_t)theme_attr(a, fg, attr);
 	attron(at);
 	mvaddnstr(row, col, clean, (int)(end - clean));
 	attroff(at);

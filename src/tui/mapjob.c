@@ -82,15 +82,14 @@ static int same(const mapjob *j, const vsx_params *p, const vsx_axis axes[2], vs
 	return vsx_params_equal(&j->p, p);
 }
 
-int mapjob_want(app *a, const vsx_params *p, const vsx_axis axes[2])
+int mapjob_want(mapjob *j, const vsx_params *p, const vsx_axis axes[2], vsx_metric k)
 {
-	mapjob *j = &a->job;
 	pthread_mutex_lock(&j->lock);
 	int running = j->running;
 	pthread_mutex_unlock(&j->lock);
 	if (!running)
 		join_finished(j);
-	if (same(j, p, axes, a->metric)) {
+	if (same(j, p, axes, k)) {
 		if (j->ready || j->failed || running)
 			return j->ready;
 	}
@@ -102,7 +101,7 @@ int mapjob_want(app *a, const vsx_params *p, const vsx_axis axes[2])
 	vsx_map_free(&j->map);
 	j->ready = j->failed = 0;
 	j->p = *p;
-	j->metric = a->metric;
+	j->metric = k;
 	memcpy(j->axes, axes, sizeof j->axes);
 	j->cancel = 0;
 	j->done = 0;
@@ -118,10 +117,35 @@ int mapjob_want(app *a, const vsx_params *p, const vsx_axis axes[2])
 	return 0;
 }
 
-double mapjob_progress(mapjob *j)
+/* the lock is not part of the result: a const job still takes it */
+static pthread_mutex_t *lock_of(const mapjob *j)
 {
-	pthread_mutex_lock(&j->lock);
+	return (pthread_mutex_t *)&j->lock;
+}
+
+const vsx_map *mapjob_result(const mapjob *j, const vsx_params *p, const vsx_axis axes[2],
+			     vsx_metric k)
+{
+	pthread_mutex_lock(lock_of(j));
+	int ok = j->ready && same(j, p, axes, k);
+	pthread_mutex_unlock(lock_of(j));
+	return ok ? &j->map : NULL;
+}
+
+double mapjob_progress(const mapjob *j)
+{
+	pthread_mutex_lock(lock_of(j));
 	double f = j->total ? (double)j->done / (double)j->total : 0;
-	pthread_mutex_unlock(&j->lock);
+	pthread_mutex_unlock(lock_of(j));
 	return f;
+}
+
+int mapjob_failed(const mapjob *j, char *err, size_t len)
+{
+	pthread_mutex_lock(lock_of(j));
+	int failed = j->failed;
+	if (failed && err)
+		snprintf(err, len, "%s", j->err);
+	pthread_mutex_unlock(lock_of(j));
+	return failed;
 }

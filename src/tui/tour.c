@@ -83,9 +83,16 @@ static const step steps[] = {
 
 #define NSTEPS ((int)(sizeof steps / sizeof steps[0]))
 
+static int cur = -1; /* the step shown, -1: no tour */
+
 int tour_steps(void)
 {
 	return NSTEPS;
+}
+
+int tour_step(void)
+{
+	return cur;
 }
 
 static int load(app *a, const step *s)
@@ -112,11 +119,9 @@ static int load(app *a, const step *s)
 		for (char *t = strtok_r(buf, ";", &save); t; t = strtok_r(NULL, ";", &save))
 			vsx_param_assign(&p, t, NULL);
 	}
-	app_push_undo(a);
-	a->p = p;
-	app_sliders(a);
+	app_commit_params(a, &p, COMMIT_UNDO);
 	a->pane = s->pane;
-	a->metric = VSX_MET_P_AVG; /* the paper's, which the steps explain */
+	app_set_metric(a, VSX_MET_P_AVG); /* the paper's, which the steps explain */
 	a->sel = 0;
 	for (int i = 0; i < a->nsliders; i++)
 		if (s->slider && !strcmp(a->sliders[i].pi->name, s->slider))
@@ -127,14 +132,36 @@ static int load(app *a, const step *s)
 int tour_go(app *a, int k)
 {
 	if (k < 0 || k >= NSTEPS)
-		return TUI_REDRAW;
-	a->tour = k;
+		return TUI_HANDLED;
+	cur = k;
 	if (load(a, &steps[k])) {
-		a->tour = -1;
-		return TUI_REDRAW;
+		cur = -1;
+		return TUI_HANDLED;
 	}
 	app_status(a, "tour %d/%d: n next, p previous, T or Esc leaves", k + 1, NSTEPS);
-	return TUI_RECOMPUTE;
+	return TUI_HANDLED;
+}
+
+int tour_key(app *a, int ch)
+{
+	if (cur < 0)
+		return TUI_IGNORED;
+	switch (ch) {
+	case 'n':
+		if (cur + 1 < NSTEPS)
+			return tour_go(a, cur + 1);
+		app_status(a, "end of the tour: p goes back, T or Esc leaves");
+		return TUI_HANDLED;
+	case 'p':
+		return cur > 0 ? tour_go(a, cur - 1) : TUI_HANDLED;
+	case 'T':
+	case 27:
+		cur = -1;
+		app_status(a, "tour left; T starts it again");
+		return TUI_HANDLED;
+	default:
+		return TUI_IGNORED; /* the usual key */
+	}
 }
 
 /* the next line of t wrapped at width; returns its length */
@@ -162,17 +189,17 @@ int tour_rows(const app *a)
 	int width = a->cols - 2, rows = 1;
 	if (width <= 10)
 		return 1;
-	for (const char *t = steps[a->tour].text; *t; rows++)
+	for (const char *t = steps[cur].text; *t; rows++)
 		t = skip(t, wrap(t, width));
 	return rows;
 }
 
 /* the text box: title, then the sentences wrapped to the width */
-int tour_draw(app *a, int row, int rows)
+int tour_draw(const app *a, int row, int rows)
 {
-	const step *s = &steps[a->tour];
+	const step *s = &steps[cur];
 	char line[512];
-	snprintf(line, sizeof line, " Tour %d/%d: %s ", a->tour + 1, NSTEPS, s->title);
+	snprintf(line, sizeof line, " Tour %d/%d: %s ", cur + 1, NSTEPS, s->title);
 	blit_text(a, row, 0, a->cols, line, VSX_COL_CYAN, VSX_ATTR_REVERSE | VSX_ATTR_BOLD);
 	const char *t = s->text;
 	int width = a->cols - 2, used = 1;

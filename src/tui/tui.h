@@ -1,5 +1,14 @@
-/* The explorer: shared state of src/tui. One module per screen, each
- * exporting draw() and key(); app.c dispatches. */
+/* The explorer: shared declarations of src/tui.
+ *
+ * One path for every change of state: the parameters and the pin (what
+ * u undoes) change only through app_commit, which pushes the undo,
+ * rebuilds the sliders and marks what follows from them stale;
+ * app_settle recomputes that before anything reads it (a handler
+ * through app_derive, the loop before each frame). Drawing is a pure
+ * function of the state and the frame's layout (const app); the loop
+ * in app.c decides about timers and background work. One module per
+ * screen, each with its own state, a draw() and a key() that returns
+ * TUI_IGNORED for a key that is not its. */
 #ifndef VSX_TUI_H
 #define VSX_TUI_H
 
@@ -13,14 +22,14 @@
 #include "vsx/report.h"
 #include "vsx/slider.h"
 
-/* what a key handler asks for */
-enum { TUI_NONE = 0, TUI_REDRAW = 1, TUI_RECOMPUTE = 2, TUI_QUIT = 4 };
+/* what a key handler did */
+enum { TUI_HANDLED = 0, TUI_QUIT = 1, TUI_IGNORED = 2 };
 
 typedef struct app app;
 
 typedef struct {
 	const char *name;
-	void (*draw)(app *a);
+	void (*draw)(const app *a);
 	int (*key)(app *a, int ch);
 } screen;
 
@@ -28,10 +37,28 @@ extern const screen screen_main, screen_help, screen_open;
 
 #define UNDO_MAX 256
 #define MAX_SLIDERS 6
-#define NPANES 6
+#define NPANES 7
+#define MAX_SHOWN 4 /* panes on the screen at once */
 
-enum { PROMPT_NONE, PROMPT_VALUE, PROMPT_SAVE };
-#define PRESET_NAME_MAX 64 /* characters of a name s saves under */
+/* What u undoes: the parameters and the pinned state. */
+typedef struct {
+	vsx_params p;
+	int pinned;
+	vsx_params pin;
+} tui_state;
+
+/* What follows from one parameter set: the readout's and the panes' */
+typedef struct {
+	int ok;
+	char err[256];
+	vsx_report rep;
+	double metric, metric_dd; /* the metric m chose, the direct drive's value of it */
+} derived;
+
+enum { STALE_LIVE = 1, STALE_PIN = 2 };
+
+/* app_commit's how */
+enum { COMMIT_UNDO = 1 }; /* push the state before the change on the undo stack */
 
 /* a power map computed off the input path */
 typedef struct {
@@ -41,114 +68,194 @@ typedef struct {
 	atomic_int cancel;
 	size_t done, total;   /* progress, under lock */
 	int ready;            /* result valid for key */
-	char key[512];        /* parameters the result belongs to */
 	vsx_map map;          /* result (owned) */
 	vsx_axis axes[2];
 	vsx_metric metric;
 	int failed;
 	char err[256];
-	/* job inputs */
-	vsx_params p;
+	vsx_params p;         /* job inputs */
 } mapjob;
 
+/* a place on the screen that takes a click */
 typedef struct {
-	char path[1024];     /* "": too long to open */
-	char name[272];      /* a file name without .preset, after its folder's tag */
-	char desc[600];
-} preset_entry;
+	int row, col, width; /* width 0: not on the screen */
+} hit_box;
+
+/* The main screen's frame: computed from the state (layout_main), then
+ * drawn; the mouse reads the last frame's. */
+typedef struct {
+	int left;                 /* the slider panel shown */
+	int header;               /* header and tabs shown (not zoomed) */
+	int tabs_col, tabs_pad;   /* every tab padded */
+	int divider_row;          /* first row of the panel's divider */
+	int npanes;
+	struct {
+		int which, row, col, w, h;
+	} pane[MAX_SHOWN];
+	int tour_row, tour_rows;
+	int readout_row, nreadout; /* the model's and the motion's lines */
+	int pin_row, cursor_row;   /* -1: not shown */
+	int slider_row[MAX_SLIDERS]; /* -1: not shown */
+	int switches_row;            /* "g gravity on  i inertia on", -1: not shown */
+	hit_box bar[MAX_SLIDERS];
+	hit_box topo[VSX_NTOPOLOGY];
+} layout;
+
+enum { THEME_AUTO, THEME_DARK, THEME_LIGHT, THEME_MONO, NTHEMES };
+extern const char *const theme_names[NTHEMES];
 
 struct app {
-	vsx_params p;
-	vsx_params undo[UNDO_MAX];
+	tui_state s;          /* only through app_commit */
+	tui_state undo[UNDO_MAX];
 	int nundo;
-	vsx_report rep;
-	int rep_ok;
-	char rep_err[256];
+	vsx_metric metric;    /* of the Power and Map panes and the readout (m) */
+	derived live, pinned; /* of s.p and s.pin: app_settle */
+	int stale;            /* STALE_* bits: to recompute */
 
 	vsx_slider sliders[MAX_SLIDERS];
 	int nsliders;
-	int sel;            /* selected slider; -1: the topology row */
-	int pane;           /* 0 .. NPANES-1 */
-	vsx_metric metric;  /* of the Power and Map panes and the readout (m) */
-	double metric_dd;   /* the direct drive's value of it, for the readout */
+	int sel;              /* selected slider; -1: the topology row */
+	int pane;             /* 0 .. NPANES-1 */
 	int paused;
-	int modes_shown;    /* the modes pane was drawn in the last frame */
-	int tour;           /* step of the guided tour, -1: none */
-	int map_pending;    /* the last frame showed a map still computing */
-	double anim_phase;  /* rad */
+	double anim_phase;    /* rad */
+	int zoom;             /* the pane has the whole screen */
+	int cursor_on;
+	double cursor;        /* the cursor's place on the pane's x axis, 0..1 */
+	struct {
+		int on, dir, first;
+		const vsx_param_info *pi;
+		double f;     /* place on the slider's bar, 0..1 */
+	} sweep;
+	int theme;
+	int mouse, drag;      /* mouse capture on; the terminal takes mode 1002 */
 
 	const screen *scr;
 	char status[1536];
-	int prompt;
-	int confirm_replace; /* save: the name exists, Enter again replaces */
-	char input[128];
-	int input_len;
-	int input_over;      /* characters typed past input's end */
 
-	int utf8;           /* the locale's character set is UTF-8 */
-	int braille, color;
+	int utf8;             /* the locale's character set is UTF-8 */
+	int braille, color;   /* color: colour pairs in use (the theme has colours) */
+	int has_colors;       /* the terminal has them (and NO_COLOR is not set) */
 	int rows, cols;
-	/* where the sliders' bars are, for the mouse */
-	struct { int row, col, width; } bar[MAX_SLIDERS];
-	int topo_row, topo_col[VSX_NTOPOLOGY], topo_w[VSX_NTOPOLOGY];
+	layout lay;           /* of the last frame */
 
 	mapjob job;
-
-	preset_entry *presets;
-	int npresets, open_sel, open_top;
 	const char *preset_path;
 };
 
-/* state.c */
+/* state.c: the one path of every change */
 void app_init(app *a, const vsx_params *p);
-void app_recompute(app *a);
-void app_sliders(app *a);               /* after a topology change */
-void app_push_undo(app *a);
+/* Makes next the state: 1 and nothing done when it equals the state,
+ * else 0 (the undo pushed with COMMIT_UNDO, the sliders rebuilt, the
+ * selection kept on its key, derived state stale). */
+int app_commit(app *a, const tui_state *next, unsigned how);
+/* the parameters changed, the pin kept */
+int app_commit_params(app *a, const vsx_params *p, unsigned how);
 int app_undo(app *a);
-int app_set(app *a, const vsx_param_info *pi, double v); /* validated; 0 ok */
+/* Recomputes what is stale; app_derive: settled, for a handler */
+void app_settle(app *a);
+const derived *app_derive(app *a);
+/* A slider's key set to v, validated (the status says why not): -1
+ * refused, 1 unchanged, 0 set */
+int app_set(app *a, const vsx_param_info *pi, double v, unsigned how);
 double app_get(const app *a, int slider);
 void app_status(app *a, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* m: the next of the metrics the explorer cycles through, said in the
- * status line */
+ * status line; app_set_metric: that one */
 void app_next_metric(app *a);
+void app_set_metric(app *a, vsx_metric k);
 extern const vsx_metric app_metrics[];
 extern const int app_nmetrics;
+
+/* layout.c */
+#define LEFT_W 34     /* the slider panel's columns, with its divider */
+#define SLIDER_TOP 7  /* the first slider's row, under the diagram */
+void layout_main(const app *a, layout *l);
+/* a slider's range ends as its bar shows them */
+void layout_ends(const vsx_slider *s, char lo[16], char hi[16]);
+/* tab i's text; 1 when its pane is shown */
+int layout_tab(const app *a, const layout *l, int i, int padded, char *buf, size_t len);
 
 /* places.c */
 int app_preset_dir(char *buf, size_t len);   /* the user's, created */
 
+/* theme.c: colour pairs for the theme, and what a cell's colour and
+ * attributes become in it */
+int theme_find(const char *name);            /* -1: none of theme_names */
+void theme_apply(app *a);
+unsigned long theme_attr(const app *a, int fg, unsigned attr);
+
 /* blit.c */
-void blit_init_colors(app *a);
 void blit_grid(const app *a, const vsx_grid *g, int row0, int col0);
 void blit_text(const app *a, int row, int col, int width, const char *s, int fg, unsigned attr);
 
 /* panes.c: the views of src/views, each into a grid of the pane's size */
 extern const char *const pane_names[NPANES];
-void pane_draw(app *a, int which, vsx_grid *g);
+void pane_draw(const app *a, int which, vsx_grid *g);
+/* before a frame: starts the maps the shown panes need; 1 when one is
+ * still computing (the loop draws again) */
+int panes_prepare(app *a, const layout *l);
+/* the stiffness the Power and Laws panes vary */
+const vsx_param_info *pane_stiffness(const app *a);
 
 /* diagram.c: the topology as springs and inertias, a few rows */
 int diagram_draw(vsx_grid *g, int col, int row, vsx_topology t, int utf8);
 
 /* mapjob.c */
 void mapjob_init(mapjob *j);
-/* Starts (or keeps) the map of a's metric for the parameters; returns 1
- * when a result matching them is ready. */
-int mapjob_want(app *a, const vsx_params *p, const vsx_axis axes[2]);
+/* Starts (or keeps) the map of metric k for the parameters and axes;
+ * returns 1 when a result for them is ready. */
+int mapjob_want(mapjob *j, const vsx_params *p, const vsx_axis axes[2], vsx_metric k);
+/* the ready result for them, or NULL */
+const vsx_map *mapjob_result(const mapjob *j, const vsx_params *p, const vsx_axis axes[2],
+			     vsx_metric k);
 void mapjob_stop(mapjob *j);
-double mapjob_progress(mapjob *j);
+double mapjob_progress(const mapjob *j);
+int mapjob_failed(const mapjob *j, char *err, size_t len); /* its message into err */
 
 /* prompt.c: the one-line editor in the status row */
+enum { PROMPT_NONE, PROMPT_VALUE, PROMPT_SAVE };
+#define PRESET_NAME_MAX 64 /* characters of a name s saves under */
 void prompt_start(app *a, int kind, const char *initial);
+int prompt_active(void);
 int prompt_key(app *a, int ch);
-void prompt_draw(app *a, int row);
+void prompt_draw(const app *a, int row);
 
 /* tour.c */
 int tour_steps(void);
-int tour_go(app *a, int step);          /* TUI_* mask */
-int tour_draw(app *a, int row, int rows); /* rows used */
+int tour_step(void);                     /* -1: no tour */
+int tour_go(app *a, int step);
+int tour_key(app *a, int ch);            /* n, p, T, Esc in the tour */
+int tour_draw(const app *a, int row, int rows); /* rows used */
 int tour_rows(const app *a);             /* rows the step needs */
 
 /* open.c */
 int open_scan(app *a); /* the count; none: the status says where it looked */
+void open_free(void);
+
+/* readout.c: the lines under the pane */
+void readout_model(const app *a, char *out, size_t len);
+void readout_drive(const app *a, char *out, size_t len);
+void readout_pin(const app *a, char *out, size_t len);
+/* items joined by two blanks, or one where that is too wide; the items
+ * that do not fit whole are left out. Returns the gap, 0 when items
+ * were left out. */
+int readout_fit(char *out, size_t len, int width, char it[][64], int n);
+
+/* the main screen's keys, each module's own: TUI_IGNORED if not */
+int pin_key(app *a, int ch);       /* pin.c */
+int cursor_key(app *a, int ch);    /* cursor.c */
+int present_key(app *a, int ch);   /* present.c: zoom, theme, sweep, mouse */
+int sweep_stop_key(app *a, int ch);
+
+/* cursor.c: the cursor's x in the units of pane which's axis; 0 when
+ * the pane has none */
+int cursor_x(const app *a, int which, double *x);
+void cursor_line(const app *a, char *out, size_t len);
+
+/* present.c */
+#define SWEEP_MS 100 /* between two steps of a sweep */
+void sweep_tick(app *a);
+void mouse_apply(const app *a);   /* the mouse modes a->mouse says */
+void mouse_release(const app *a); /* before the terminal is handed back */
 
 #endif

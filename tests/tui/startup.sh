@@ -9,7 +9,7 @@ BRAILLE=$(printf '\342[\240\241\242\243]') # UTF-8 lead bytes of U+2800..U+28FF
 first_screen() {
 	see "$1" "$2: header" " vsx  [sea] pea  sopea  sipea  siopea " || return
 	see_re "$1" "$2: header switches" 'gravity on  inertia on  \? help *$'
-	see_re "$1" "$2: pane tabs" "1 Bode +2 Modes +3 Power +4 Map +5 Laws +6 Drive *$"
+	see_re "$1" "$2: pane tabs" "1 Bode +2 Modes +3 Power +4 Map +5 Laws +6 Drive +7 Time *$"
 	see "$1" "$2: the Bode pane" "magnitude"
 	slider_is "$1" "$2: k_s slider, selected" k_s "50 Nm/rad"
 	see_re "$1" "$2: k_s slider selected" '^> k_s '

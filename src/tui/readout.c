@@ -1,0 +1,144 @@
+/* The readout under the pane: the model's line, the motion's line and
+ * the pinned state's, each fitted to the width by leaving out whole
+ * items from the end. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "tui.h"
+
+/* four significant digits: the readout must fit 80 columns */
+static void short_val(char *buf, size_t len, double v, const char *unit)
+{
+	if (isnan(v))
+		snprintf(buf, len, "-");
+	else
+		snprintf(buf, len, "%.4g%s%s", v, unit[0] ? " " : "", unit);
+}
+
+/* items joined by two blanks, or one where that is too wide; the items
+ * that do not fit whole are left out, never cut. Returns the gap, 0
+ * when items were left out. */
+int readout_fit(char *out, size_t len, int width, char it[][64], int n)
+{
+	for (int gap = 2; gap >= 1; gap--) {
+		size_t used = 0;
+		out[0] = '\0';
+		int k;
+		for (k = 0; k < n; k++) {
+			size_t need = strlen(it[k]) + (k ? (size_t)gap : 0);
+			if (used + need > (size_t)width || used + need >= len)
+				break;
+			used += (size_t)snprintf(out + used, len - used, "%s%s", k ? (gap == 2 ? "  " : " ") : "",
+						 it[k]);
+		}
+		if (k == n)
+			return gap;
+	}
+	return 0;
+}
+
+/* "f_n 0.4957 1.689 Hz": a second value only where there is one */
+static void pair(char *out, size_t len, const char *name, double v1, double v2, const char *unit)
+{
+	char a1[24], a2[24];
+	int any = !(isnan(v1) && isnan(v2));
+	short_val(a1, sizeof a1, v1, "");
+	short_val(a2, sizeof a2, v2, "");
+	snprintf(out, len, "%s %s%s%s%s%s", name, a1, isnan(v2) ? "" : " ", isnan(v2) ? "" : a2,
+		 unit[0] && any ? " " : "", any ? unit : "");
+}
+
+/* the model's line: frequencies, mode shapes, laws; the unit of the
+ * laws goes before a law does */
+void readout_model(const app *a, char *out, size_t len)
+{
+	const vsx_report *r = &a->live.rep;
+	char it[5][64], v1[32], v2[32];
+	pair(it[0], sizeof it[0], "f_n", r->modes.f_n1, r->modes.f_n2, "Hz");
+	short_val(v1, sizeof v1, r->modes.f_a, "Hz");
+	snprintf(it[1], sizeof it[1], "f_a %s", v1);
+	pair(it[2], sizeof it[2], "u", r->modes.u1, r->modes.u2, "");
+	if (a->s.p.topology == VSX_PEA) {
+		short_val(v1, sizeof v1, r->laws.k_p_natural, "Nm/rad");
+		snprintf(it[3], sizeof it[3], "law k_p %s", v1);
+		readout_fit(out, len, a->cols, it, 4);
+		return;
+	}
+	short_val(v1, sizeof v1, r->laws.k_s_antiresonance, "");
+	short_val(v2, sizeof v2, r->laws.k_s_natural, "Nm/rad");
+	snprintf(it[3], sizeof it[3], "k_s,a %s", v1);
+	snprintf(it[4], sizeof it[4], "k_s,n %s", v2);
+	char with[256];
+	int gap = readout_fit(with, sizeof with, a->cols, it, 5);
+	if (gap < 2) { /* two blanks without the unit, before one blank with it */
+		short_val(v2, sizeof v2, r->laws.k_s_natural, "");
+		snprintf(it[4], sizeof it[4], "k_s,n %s", v2);
+		if (readout_fit(out, len, a->cols, it, 5) == 2 || !gap)
+			return;
+	}
+	snprintf(out, len, "%s", with);
+}
+
+/* the motion's line: the metric, the direct drive's value of it and
+ * their ratio, the drive's RMS torque, peak current and limits */
+void readout_drive(const app *a, char *out, size_t len)
+{
+	const vsx_report *r = &a->live.rep;
+	const vsx_metric_info *mi = &vsx_metric_table[a->metric];
+	double v = vsx_metric_get(a->metric, &r->power, &r->drive);
+	char it[6][64], v1[32];
+	int n = 0;
+	short_val(v1, sizeof v1, v, mi->unit);
+	snprintf(it[n++], sizeof it[0], "%s %s", mi->label, v1);
+	short_val(v1, sizeof v1, a->live.metric_dd, mi->unit);
+	snprintf(it[n++], sizeof it[0], "dd %s", v1);
+	if (isfinite(v / a->live.metric_dd))
+		snprintf(it[n++], sizeof it[0], "x%.4g", v / a->live.metric_dd);
+	short_val(v1, sizeof v1, r->drive.tau_rms, "Nm");
+	snprintf(it[n++], sizeof it[0], "tau_rms %s", v1);
+	short_val(v1, sizeof v1, r->drive.i_peak, "A");
+	snprintf(it[n++], sizeof it[0], "I_peak %s", v1);
+	if (!isnan(r->drive.ok))
+		snprintf(it[n++], sizeof it[0], "%s", r->drive.ok > 0 ? "drive ok" : "over limit");
+	readout_fit(out, len, a->cols, it, n);
+}
+
+
+/* "pin sea k_s=50 2.5 Hz  P_avg 323 W  live/pin 0.2476  f_n ...": what
+ * was pinned, its metric and the live one's ratio to it first */
+void readout_pin(const app *a, char *out, size_t len)
+{
+	const vsx_params *p = &a->s.pin;
+	const derived *d = &a->pinned;
+	char it[6][64], v1[32];
+	int n = 0, used;
+	used = snprintf(it[n], sizeof it[0], "pin %s", vsx_topology_names[p->topology]);
+	static const char *const keys[] = { "k_s", "k_pi", "k_po", "k_p" };
+	for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+		const vsx_param_info *pi = vsx_param_find(keys[k]);
+		if (vsx_param_applies(p, pi) && used < 48)
+			used += snprintf(it[n] + used, sizeof it[0] - (size_t)used, " %s=%.4g", keys[k],
+					 vsx_param_get_double(p, pi));
+	}
+	snprintf(it[n] + used, sizeof it[0] - (size_t)used, " %.4g Hz%s%s", p->freq_hz,
+		 p->gravity ? "" : " g off", p->input_inertia ? "" : " i off");
+	n++;
+	if (!d->ok) {
+		snprintf(it[n++], sizeof it[0], "%.60s", d->err);
+		readout_fit(out, len, a->cols, it, n);
+		return;
+	}
+	const vsx_metric_info *mi = &vsx_metric_table[a->metric];
+	short_val(v1, sizeof v1, d->metric, mi->unit);
+	snprintf(it[n++], sizeof it[0], "%s %s", mi->label, v1);
+	if (a->live.ok && isfinite(a->live.metric / d->metric))
+		snprintf(it[n++], sizeof it[0], "live/pin %.4g", a->live.metric / d->metric);
+	const vsx_modes *m = &d->rep.modes;
+	pair(it[n++], sizeof it[0], "f_n", m->f_n1, m->f_n2, "Hz");
+	if (!isnan(m->f_a)) {
+		short_val(v1, sizeof v1, m->f_a, "Hz");
+		snprintf(it[n++], sizeof it[0], "f_a %s", v1);
+	}
+	readout_fit(out, len, a->cols, it, n);
+}
