@@ -249,6 +249,12 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 				a->svg = v;
 				continue;
 			}
+			if ((v = opt_value(argc, argv, &i, "--pin"))) {
+				if (need("--pin", v))
+					return CLI_USAGE;
+				a->pin = v;
+				continue;
+			}
 			if ((v = opt_value(argc, argv, &i, "--metric"))) {
 				if (need("--metric", v) || parse_metric(v, a))
 					return CLI_USAGE;

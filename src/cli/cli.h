@@ -74,6 +74,7 @@ typedef struct {
 	const char *svg;                 /* plot --svg FILE, "-" standard output */
 	const vsx_param_info *key;       /* plot --key */
 	int metric;                      /* plot --metric (vsx_metric), -1: none given */
+	const char *pin;                 /* plot --pin PRESET, NULL: none */
 	int help;
 } cli_args;
 

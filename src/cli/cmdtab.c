@@ -27,7 +27,7 @@ const cli_option cli_options[] = {
 	{ OPT_OUTDIR, "-o" }, { OPT_OUTDIR, "--output" },
 	{ OPT_PLOT, "--width" }, { OPT_PLOT, "--height" }, { OPT_PLOT, "--ascii" },
 	{ OPT_PLOT, "--color" }, { OPT_PLOT, "--no-color" }, { OPT_PLOT, "--key" },
-	{ OPT_PLOT, "--svg" }, { OPT_PLOT, "--metric" },
+	{ OPT_PLOT, "--svg" }, { OPT_PLOT, "--metric" }, { OPT_PLOT, "--pin" },
 };
 const size_t cli_noptions = sizeof cli_options / sizeof cli_options[0];
 

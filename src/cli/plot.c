@@ -8,8 +8,10 @@
 
 #include "cli.h"
 #include "vsx/num.h"
+#include "vsx/places.h"
 #include "vsx/suggest.h"
 #include "vsx/text.h"
+#include "vsx/traj.h"
 #include "vsx/views.h"
 
 
@@ -54,6 +56,25 @@ static int write_svg(const char *path, const vsx_grid *g, int color)
 	return out_file_commit(&f, "plot", st);
 }
 
+/* --pin PRESET: the state to compare with, read over the default (a
+ * picture without the motion draws it at a sine) */
+static int load_pin(const char *name, int moves, vsx_params *pin, vsx_report *r)
+{
+	char path[VSX_PATH_MAX], note[256];
+	vsx_err e;
+	vsx_params_default(pin);
+	if (vsx_places_resolve(name, path, sizeof path, NULL, &e) ||
+	    vsx_preset_read(path, pin, NULL, NULL, &e) || vsx_params_check(pin, &e) ||
+	    (moves && vsx_traj_check(pin, 1, note, sizeof note, &e)))
+		return cli_error("--pin %s: %s", name, e.msg);
+	vsx_params rp = *pin;
+	if (!moves)
+		rp.trajectory = VSX_TRAJ_SINE;
+	if (vsx_report_compute(&rp, r, &e))
+		return cli_error("--pin %s: %s", name, e.msg);
+	return CLI_OK;
+}
+
 int cmd_plot(int argc, char **argv)
 {
 	if (argc < 1 || argv[0][0] == '-') {
@@ -85,6 +106,9 @@ int cmd_plot(int argc, char **argv)
 		return CLI_OK;
 	}
 	int metric = !strcmp(a.kind, "power") || !strcmp(a.kind, "map");
+	if (a.pin && !strcmp(a.kind, "spectrum"))
+		return cli_error("plot: --pin applies to bode, modes, power, map, laws, drive and time, "
+				 "not spectrum");
 	if (a.metric >= 0 && !metric)
 		return cli_error("plot: --metric applies to the power and map pictures, not %s", a.kind);
 	/* bode, modes and laws draw nothing of the motion but its frequency */
@@ -117,9 +141,14 @@ int cmd_plot(int argc, char **argv)
 	char why[64];
 	if (vsx_param_unused_why(&a.p, stiff, why, sizeof why))
 		return cli_error("plot: %s has no effect %s", stiff->name, why);
+	static vsx_params pin;
+	static vsx_report pr;
+	if (a.pin && (st = load_pin(a.pin, moves, &pin, &pr)))
+		return st;
 	vsx_view v = { .p = &a.p, .r = &r, .braille = braille, .color = color, .stiffness = stiff,
 		       .phase = 1.5707963267948966, .paused = -1,
-		       .metric = a.metric >= 0 ? (vsx_metric)a.metric : VSX_MET_P_AVG };
+		       .metric = a.metric >= 0 ? (vsx_metric)a.metric : VSX_MET_P_AVG,
+		       .pin_p = a.pin ? &pin : NULL, .pin_r = a.pin ? &pr : NULL };
 	vsx_grid g;
 	if (vsx_grid_alloc(&g, w, h))
 		return cli_error("plot: out of memory");

@@ -89,7 +89,8 @@ static int voltage_shown(const vsx_drive *d, double X, double Y)
 }
 
 typedef struct {
-	curve spring, direct;
+	curve spring, direct, pin;
+	int has_pin;
 	vsx_drive d;
 	double X, Y;            /* half-widths of the frame */
 	char lim[96], volt[32]; /* legend entries of the limits */
@@ -108,6 +109,8 @@ static void draw(vsx_plot *pl, const scene *c, int probe)
 	} else if (c->d.u_max > 0) {
 		voltage(pl, &c->d, c->X, c->Y, c->volt);
 	}
+	if (c->has_pin) /* last: the limits keep their glyphs */
+		vsx_view_ghost(pl, NPTS + 1, c->pin.x, c->pin.y, VSX_COL_CYAN, "with springs");
 }
 
 void vsx_view_drive(const vsx_view *a, vsx_grid *g)
@@ -123,6 +126,10 @@ void vsx_view_drive(const vsx_view *a, vsx_grid *g)
 	double wx = 0, ty = 0, lo = 0, hi = 0;
 	to_curve(sp, &c.spring, &wx, &ty);
 	to_curve(dp, &c.direct, &wx, &ty);
+	/* the pin's motor through its own drive, on the same frame */
+	c.has_pin = a->pin_p && !vsx_drive_trajectory(a->pin_p, NPTS, sp, NULL, &e);
+	if (c.has_pin)
+		to_curve(sp, &c.pin, &wx, &ty);
 	int woff, toff;
 	c.X = half_width(wx, c.d.w_m_max, &woff);
 	c.Y = half_width(ty, c.d.tau_m_max, &toff);

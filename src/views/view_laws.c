@@ -11,15 +11,11 @@
 
 #define NPTS 240
 
-void vsx_view_laws(const vsx_view *a, vsx_grid *g)
+/* f_n1, f_n2, f_a of p over the slider's range */
+static void sweep(const vsx_params *p, const vsx_slider *sl, int n, double *k, double *f1,
+		  double *f2, double *fa)
 {
-	static double k[NPTS], f1[NPTS], f2[NPTS], fa[NPTS];
-	vsx_slider sl_;
-	vsx_slider_init(&sl_, a->stiffness);
-	const vsx_slider *sl = &sl_;
-	int n = g->cols * (a->braille ? 2 : 1) - 12;
-	n = n < 16 ? 16 : n > NPTS ? NPTS : n;
-	vsx_params q = *a->p;
+	vsx_params q = *p;
 	for (int i = 0; i < n; i++) {
 		k[i] = sl->lo + (sl->hi - sl->lo) * i / (n - 1);
 		vsx_param_put_double(&q, sl->pi, k[i]);
@@ -31,6 +27,19 @@ void vsx_view_laws(const vsx_view *a, vsx_grid *g)
 		f2[i] = md.f_n2;
 		fa[i] = md.f_a;
 	}
+}
+
+void vsx_view_laws(const vsx_view *a, vsx_grid *g)
+{
+	static double k[NPTS], f1[NPTS], f2[NPTS], fa[NPTS], g1[NPTS], g2[NPTS], ga[NPTS];
+	vsx_slider sl_;
+	vsx_slider_init(&sl_, a->stiffness);
+	const vsx_slider *sl = &sl_;
+	int n = g->cols * (a->braille ? 2 : 1) - 12;
+	n = n < 16 ? 16 : n > NPTS ? NPTS : n;
+	sweep(a->p, sl, n, k, f1, f2, fa);
+	if (a->pin_p)
+		sweep(a->pin_p, sl, n, k, g1, g2, ga);
 	char xl[64];
 	snprintf(xl, sizeof xl, "%s [%s]", sl->pi->name, sl->pi->unit);
 	vsx_plot_spec s = { "characteristic frequencies", xl, "Hz", sl->lo, sl->hi, 0, NAN, 0, 0,
@@ -44,6 +53,13 @@ void vsx_view_laws(const vsx_view *a, vsx_grid *g)
 		vsx_plot_series(p, n, k, f2, VSX_COL_YELLOW, "f_n2");
 	if (!isnan(fa[0]))
 		vsx_plot_series(p, n, k, fa, VSX_COL_MAGENTA, "f_a");
+	if (a->pin_p) { /* over the same key: flat where the pin has no such spring */
+		vsx_view_ghost(p, n, k, g1, VSX_COL_CYAN, "f_n1");
+		if (!isnan(g2[0]))
+			vsx_view_ghost(p, n, k, g2, VSX_COL_YELLOW, "f_n2");
+		if (!isnan(ga[0]))
+			vsx_view_ghost(p, n, k, ga, VSX_COL_MAGENTA, "f_a");
+	}
 	vsx_plot_hline(p, a->p->freq_hz, VSX_COL_GREEN, "f");
 	vsx_plot_vline(p, vsx_param_get_double(a->p, sl->pi), VSX_COL_DEFAULT, sl->pi->name);
 	double c[3];
@@ -51,6 +67,7 @@ void vsx_view_laws(const vsx_view *a, vsx_grid *g)
 	for (int i = 0; i < nc; i++)
 		if (isfinite(c[i]))
 			vsx_plot_mark(p, c[i], a->p->freq_hz, "*", VSX_COL_RED);
+	vsx_view_cursor(a, p);
 	vsx_plot_render(p, g, 0, 0);
 	vsx_plot_free(p);
 }

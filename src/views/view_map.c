@@ -138,6 +138,11 @@ void vsx_view_map(const vsx_view *a, const vsx_map *m, const char *status, vsx_g
 	laws_overlay(a, pl, ax, 1);
 	double cx = vsx_param_get_double(a->p, xi), cy = vsx_param_get_double(a->p, yi);
 	vsx_plot_mark(pl, cx, cy, a->braille ? "+" : "&", VSX_COL_GREEN);
+	if (a->pin_p && a->pin_p->topology == a->p->topology) { /* its point on the same axes */
+		double px = vsx_param_get_double(a->pin_p, xi), py = vsx_param_get_double(a->pin_p, yi);
+		vsx_plot_series(pl, 1, &px, &py, VSX_COL_MAGENTA, "pin");
+	}
+	vsx_view_cursor(a, pl);
 	int off = cx < xi->lo || cx > xi->hi || cy < yi->lo || cy > yi->hi;
 	vsx_plot_render(pl, g, 0, 0);
 	vsx_plot_free(pl);

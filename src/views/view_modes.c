@@ -49,8 +49,24 @@ static void one_mode(const vsx_view *a, vsx_grid *g, int row, int k, double f, d
 	block(g, row + 4, 10, half, sw / big, "[I_i]", VSX_COL_YELLOW);
 }
 
+/* the pinned state's modes, a line above the footer */
+static void pin_line(const vsx_view *a, vsx_grid *g, int row)
+{
+	const vsx_modes *m = &a->pin_r->modes;
+	char s[200];
+	if (isnan(m->f_n2))
+		snprintf(s, sizeof s, "pin %s: one mode, f_n1 %.4g Hz",
+			 vsx_topology_names[a->pin_p->topology], m->f_n1);
+	else
+		snprintf(s, sizeof s, "pin %s: mode 1 %.4g Hz u1 %.4g, mode 2 %.4g Hz u2 %.4g",
+			 vsx_topology_names[a->pin_p->topology], m->f_n1, m->u1, m->f_n2, m->u2);
+	vsx_grid_text(g, 1, row, s, VSX_COL_MAGENTA, 0);
+}
+
 void vsx_view_modes(const vsx_view *a, vsx_grid *g)
 {
+	if (a->pin_p && g->rows >= 9)
+		pin_line(a, g, g->rows - (g->rows >= 15 ? 2 : 3));
 	const vsx_modes *m = &a->r->modes;
 	const char *foot = a->paused < 0 ? "" : a->paused ? "animation paused (space runs it)" :
 							 "space pauses the animation";

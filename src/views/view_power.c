@@ -62,24 +62,31 @@ static void compute(cache *c, const vsx_params *p, vsx_metric k, const vsx_param
 	free(tr);
 }
 
+/* c's sweeps for p, unless it holds them */
+static void refresh(cache *c, const vsx_params *p, vsx_metric k, const vsx_slider *sl, int n)
+{
+	if (!vsx_params_equal(&c->p, p) || c->n != n || c->which != sl->pi || c->metric != k) {
+		c->p = *p;
+		c->n = n;
+		c->which = sl->pi;
+		c->metric = k;
+		compute(c, p, k, sl->pi, sl->lo, sl->hi, n);
+	}
+}
+
 void vsx_view_power(const vsx_view *a, vsx_grid *g)
 {
-	static cache c; /* the sweeps cost a few ms: not again per frame */
+	static cache c, pc; /* the sweeps cost a few ms: not again per frame; pc the pin's */
 	vsx_slider sl_;
 	vsx_slider_init(&sl_, a->stiffness);
 	const vsx_slider *sl = &sl_;
-	const void *ks = a->stiffness;
 	int n = g->cols * (a->braille ? 2 : 1) - 12;
 	n = n < 16 ? 16 : n > NPTS ? NPTS : n;
 	vsx_metric k = vsx_view_metric_ok(a->metric) ? a->metric : VSX_MET_P_AVG;
 	const vsx_metric_info *mi = &vsx_metric_table[k];
-	if (!vsx_params_equal(&c.p, a->p) || c.n != n || c.which != ks || c.metric != k) {
-		c.p = *a->p;
-		c.n = n;
-		c.which = ks;
-		c.metric = k;
-		compute(&c, a->p, k, sl->pi, sl->lo, sl->hi, n);
-	}
+	refresh(&c, a->p, k, sl, n);
+	if (a->pin_p)
+		refresh(&pc, a->pin_p, k, sl, n);
 	int mode = a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII;
 	int h1 = g->rows >= 14 ? g->rows / 2 : g->rows;
 	char title1[64];
@@ -92,7 +99,10 @@ void vsx_view_power(const vsx_view *a, vsx_grid *g)
 	vsx_plot_series(p1, n, c.f, c.pf, VSX_COL_CYAN, mi->label);
 	if (!isnan(c.pdd_now)) /* P_peak has no direct drive's value */
 		vsx_plot_series(p1, n, c.f, c.pdd, VSX_COL_DEFAULT, "direct drive");
+	if (a->pin_p)
+		vsx_view_ghost(p1, n, pc.f, pc.pf, VSX_COL_CYAN, mi->label);
 	vsx_plot_vline(p1, a->p->freq_hz, VSX_COL_GREEN, "f");
+	vsx_view_cursor(a, p1);
 	vsx_plot_render(p1, g, 0, 0);
 	vsx_plot_free(p1);
 	if (h1 == g->rows)
@@ -107,6 +117,8 @@ void vsx_view_power(const vsx_view *a, vsx_grid *g)
 	if (!p2)
 		return;
 	vsx_plot_series(p2, n, c.k, c.pk, VSX_COL_CYAN, mi->label);
+	if (a->pin_p) /* over the same key: flat where the pin has no such spring */
+		vsx_view_ghost(p2, n, pc.k, pc.pk, VSX_COL_CYAN, mi->label);
 	if (!isnan(c.pdd_now))
 		vsx_plot_hline(p2, c.pdd_now, VSX_COL_DEFAULT, "direct drive");
 	vsx_plot_vline(p2, vsx_param_get_double(a->p, sl->pi), VSX_COL_GREEN, sl->pi->name);
