@@ -27,7 +27,8 @@ static vsx_view view_of(const app *a, int which)
 		v.pin_p = &a->s.pin;
 		v.pin_r = &a->pinned.rep;
 	}
-	v.cursor_on = a->cursor_on && cursor_x(a, which, &v.cursor);
+	/* on the chosen pane only, which the cursor line reads */
+	v.cursor_on = a->cursor_on && which == a->pane && cursor_x(a, which, &v.cursor);
 	return v;
 }
 

@@ -90,7 +90,7 @@ int present_key(app *a, int ch)
 	switch (ch) {
 	case 'z':
 		a->zoom = !a->zoom;
-		app_status(a, a->zoom ? "zoom: the pane has the whole screen; z returns" : "zoom off");
+		app_status(a, a->zoom ? "zoom on" : "zoom off");
 		return TUI_HANDLED;
 	case 't':
 		a->theme = (a->theme + 1) % NTHEMES;

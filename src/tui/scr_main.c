@@ -145,16 +145,19 @@ static void draw_status(const app *a, const layout *l)
 		return;
 	}
 	char s[sizeof a->status + 200];
-	if (!l->left && a->nsliders > 0 && a->sel >= 0) {
-		char val[64];
-		fmt_val(val, sizeof val, app_get(a, a->sel), a->sliders[a->sel].pi->unit);
-		snprintf(s, sizeof s, "%s = %s | %s | %s", a->sliders[a->sel].pi->name, val,
-			 a->zoom ? "zoom: z returns"
-				 : "small terminal: sliders and diagram hidden (80x24 shows them)",
-			 a->status);
-	} else {
-		snprintf(s, sizeof s, "%s", a->status);
+	/* the selected slider where the panel is not shown */
+	char val[96] = "", v[64];
+	if (a->nsliders > 0 && a->sel >= 0) {
+		fmt_val(v, sizeof v, app_get(a, a->sel), a->sliders[a->sel].pi->unit);
+		snprintf(val, sizeof val, "%s = %s | ", a->sliders[a->sel].pi->name, v);
 	}
+	if (a->zoom) /* first, so that a narrow screen still says it */
+		snprintf(s, sizeof s, "zoom (z returns) | %s%s", val, a->status);
+	else if (!l->left && val[0])
+		snprintf(s, sizeof s, "%ssmall terminal: sliders and diagram hidden (80x24 shows them) | %s",
+			 val, a->status);
+	else
+		snprintf(s, sizeof s, "%s", a->status);
 	blit_text(a, row, 0, a->cols, s, 0, 0);
 }
 

@@ -58,8 +58,8 @@ static void pin_line(const vsx_view *a, vsx_grid *g, int row)
 		snprintf(s, sizeof s, "pin %s: one mode, f_n1 %.4g Hz",
 			 vsx_topology_names[a->pin_p->topology], m->f_n1);
 	else
-		snprintf(s, sizeof s, "pin %s: mode 1 %.4g Hz u1 %.4g, mode 2 %.4g Hz u2 %.4g",
-			 vsx_topology_names[a->pin_p->topology], m->f_n1, m->u1, m->f_n2, m->u2);
+		snprintf(s, sizeof s, "pin %s: f_n %.4g %.4g Hz, u %.4g %.4g",
+			 vsx_topology_names[a->pin_p->topology], m->f_n1, m->f_n2, m->u1, m->u2);
 	vsx_grid_text(g, 1, row, s, VSX_COL_MAGENTA, 0);
 }
 

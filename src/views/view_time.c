@@ -23,7 +23,7 @@ static const struct {
 } kinds[NKIND] = {
 	{ "angles", "deg" },
 	{ "torques", "Nm" },
-	{ "power, hatched where P < 0 (given back)", "W" },
+	{ "power (hatched: P < 0, given back)", "W" },
 	{ "motor current", "A" },
 	{ "motor voltage", "V" },
 };
@@ -96,12 +96,21 @@ static void hatch_negative(vsx_plot *pl, const samples *s)
 	vsx_plot_series(pl, n, x, y, VSX_COL_RED, NULL);
 }
 
+/* the same curve in both (q_o of the same trajectory) */
+static int same(const samples *s, const samples *pin, int y)
+{
+	for (int j = 0; j <= NPTS; j++)
+		if (s->t[j] != pin->t[j] || fabs(s->y[y][j] - pin->y[y][j]) > 1e-12 * fabs(s->y[y][j]))
+			return 0;
+	return 1;
+}
+
 static void one_plot(const vsx_view *a, vsx_grid *g, int kind, int row, int rows, int top,
 		     int bottom, const samples *s, const samples *pin)
 {
 	char title[128];
 	if (top)
-		snprintf(title, sizeof title, "%s, one period T = %.4g s", kinds[kind].title,
+		snprintf(title, sizeof title, "%s over t [s], period T = %.4g s", kinds[kind].title,
 			 s->t[NPTS]);
 	else
 		snprintf(title, sizeof title, "%s", kinds[kind].title);
@@ -118,7 +127,7 @@ static void one_plot(const vsx_view *a, vsx_grid *g, int kind, int row, int rows
 	for (int k = 0; k < n; k++)
 		vsx_plot_series(pl, NPTS + 1, s->t, s->y[ln[k].which], ln[k].color, ln[k].label);
 	for (int k = 0; pin && k < n; k++)
-		if (!ln[k].dd)
+		if (!ln[k].dd && !same(s, pin, ln[k].which)) /* none under the very line */
 			vsx_view_ghost(pl, NPTS + 1, pin->t, pin->y[ln[k].which], ln[k].color,
 				       ln[k].label);
 	vsx_view_cursor(a, pl);

@@ -3,7 +3,7 @@
 # numbers as report in the pictures' text, --svg, errors
 . tests/cli/lib.sh
 
-for kind in bode modes power map laws drive spectrum; do
+for kind in bode modes power map laws drive spectrum time; do
 	for size in 80x24 40x12 132x50; do
 		w=${size%x*}
 		h=${size#*x}
@@ -185,6 +185,60 @@ err 2 "did you mean 'p_elec_w'" plot map --metric p_elek_w
 err 2 "got 'p_dd_w'" plot power --metric p_dd_w
 err 2 "--metric needs a value" plot power --metric
 err 2 "--metric applies to the power and map pictures, not bode" plot bode --metric p_elec_w
+
+# --- time: the motion over one period -----------------------------------------
+# the period in the title is 1 / freq_hz; the plots the height holds, power
+# first, then torques, angles, current, voltage
+ok plot time -s freq_hz=1.6 --ascii --width 80 --height 45
+NCHECK=$((NCHECK + 1))
+grep -q 'over t \[s\], period T = 0.625 s' "$T/out" || fail "plot time at 1.6 Hz: no 'over t [s], period T = 0.625 s'"
+for title in angles torques 'power (hatched: P < 0, given back)' 'motor current' 'motor voltage'; do
+	NCHECK=$((NCHECK + 1))
+	grep -q "$title" "$T/out" || fail "plot time, 45 rows: no '$title' plot"
+done
+for unit in deg Nm W A V; do
+	NCHECK=$((NCHECK + 1))
+	grep -q "^$unit  " "$T/out" || fail "plot time, 45 rows: no y axis in $unit"
+done
+NCHECK=$((NCHECK + 1))
+grep -q -- '-o- q_o  *-x- q_i' "$T/out" && grep -q -- '-o- P  *-x- direct drive' "$T/out" ||
+	fail "plot time: the legends do not name q_o, q_i, P and the direct drive"
+ok plot time --ascii --width 80 --height 19
+NCHECK=$((NCHECK + 1))
+grep -q 'torques' "$T/out" && grep -q 'power' "$T/out" && ! grep -q 'angles' "$T/out" ||
+	fail "plot time, 19 rows: not the torques and the power alone"
+NCHECK=$((NCHECK + 1))
+grep -q '^Nm .*torques over t \[s\], period T = 0.4 s' "$T/out" || fail "plot time, 19 rows: the torques' title is not the top one"
+
+# --- --pin PRESET: the comparison, the pinned state's curves as ghosts --------
+printf '[stiffness]\nk_s = 300\n[trajectory]\nfreq_hz = 1.5\n' >"$T/sea300.preset"
+for kind in bode modes power map laws drive time; do
+	pin=fig2b-pea
+	want="pin q_o/tau_i"
+	case $kind in
+	modes)
+		ok report presets/fig2b-pea.preset
+		want="pin pea: one mode, f_n1 $(val f_n1_hz | awk '{ printf "%.4g", $1 }')"
+		;;
+	power) want="-^- pin P_avg" ;;
+	map) pin=$T/sea300.preset want="-^- pin" ;;
+	laws) want="-v- pin f_n1" ;;
+	drive) want="-s- pin with springs" ;;
+	time) want="pin tau_i" ;;
+	esac
+	if ok plot "$kind" --pin "$pin" --ascii --width 100 --height 40; then
+		NCHECK=$((NCHECK + 1))
+		grep -qF -- "$want" "$T/out" || fail "plot $kind --pin $pin: no '$want'"
+	fi
+done
+# the pin changes nothing else: without it the legend has no pin
+ok plot bode --ascii --width 100 --height 40
+NCHECK=$((NCHECK + 1))
+grep -q 'pin' "$T/out" && fail "plot bode without --pin: a pin in the picture"
+err 2 "--pin nosuch:" plot bode --pin nosuch
+err 2 "--pin needs a value" plot bode --pin
+err 2 "--pin applies to bode, modes, power, map, laws, drive and time, not spectrum" \
+	plot spectrum --pin fig2b-pea
 
 # errors
 err 2 "unknown picture 'frob'" plot frob

@@ -108,7 +108,7 @@ start w 160x48 $U $X
 wait_for w "tau_rms"
 keys w 6
 see w "160x48, 6: the Drive pane" "motor torque over speed"
-see w "160x48, 6: the Time pane beside it" "one period T = 0.4 s"
+see w "160x48, 6: the Time pane beside it" "period T = 0.4 s"
 see w "160x48: the wide tabs" "  1 Bode   2 Modes   3 Power   4 Map   5 Laws   6 Drive"
 keys w q
 exited w "q" 0

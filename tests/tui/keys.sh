@@ -220,14 +220,14 @@ screen g
 awk '/^  / {
 	n = split($0, seg, /   */)
 	for (i = 2; i <= n; i += 2) {
-		m = split(seg[i], k, /[ \/,]/)
+		m = split(seg[i], k, /[ \/]/)
 		for (j = 1; j <= m; j++)
 			print k[j]
 	}
 }' "$T/screen" >"$T/helpkeys"
 missing=0
 for k in Up Down k j Left Right h l Shift+Left H L PgUp PgDn = Enter Tab \
-	a g i 1 2 3 4 5 6 m space u s o mouse ^L '?' q T; do
+	a g i 1 2 3 4 5 6 7 m space u s o mouse ^L '?' q T P x X , . '<' '>' c z w t M; do
 	NCHECK=$((NCHECK + 1))
 	grep -qxF -- "$k" "$T/helpkeys" || { fail "?: the help screen does not list the key $k"; missing=1; }
 done

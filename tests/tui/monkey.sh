@@ -4,9 +4,9 @@
 # digits, in batches sent through one tmux send-keys call each, with
 # resizes between 20x6 and 200x60 in between. After each batch the screen
 # must settle: a capture-pane returns and shows the header row ('vsx ...'),
-# the help screen or the open list; the explorer still runs; and it still
-# answers: Esc Esc ? shows the help screen, Esc the main screen again. At
-# the end Esc Esc q exits with status 0.
+# the help screen, the open list or a zoomed pane; the explorer still
+# runs; and it still answers: Esc Esc ? shows the help screen, Esc the
+# main screen again. At the end Esc Esc q exits with status 0.
 #
 # Never sent: q and Q (they quit), ^C, ^Z and ^\ (signals: terminal.sh).
 # The run is reproducible: the seed is logged, VSX_MONKEY_SEED=N repeats
@@ -36,7 +36,8 @@ awk -v seed="$SEED" -v n="$NKEYS" -v b="$BATCH" 'BEGIN {
 	srand(seed)
 	# the explorer key set, from its help screen and the open list
 	ns = split("Up Down Left Right k j h l H L PPage NPage S-Left S-Right " \
-		   "Tab Enter = a g i m 1 2 3 4 5 6 Space T n p u s o ? F1 C-l C-u " \
+		   "Tab Enter = a g i m 1 2 3 4 5 6 7 Space T n p u s o ? F1 C-l C-u " \
+		   "P x X z t w M , . < > c " \
 		   "Escape BSpace Home End", K, " ")
 	# printable ASCII but q and Q; ; needs escaping for tmux
 	np = 0
@@ -68,9 +69,16 @@ awk -v seed="$SEED" -v n="$NKEYS" -v b="$BATCH" 'BEGIN {
 }' >"$T/plan"
 
 # header NAME: the screen is the explorer's: its header row, the help
-# screen or the open list on the first row
+# screen or the open list on the first row; or a pane zoomed to the whole
+# screen (z), which says so first on the bottom row, or a prompt there
 header() {
-	head -n 1 "$T/screen" | grep -qE '(^ *vsx )|vsx explorer|Open a preset'
+	head -n 1 "$T/screen" | grep -qE '(^ *vsx )|vsx explorer|Open a preset' ||
+		zoomed "$T/screen"
+}
+# zoomed FILE: the bottom row of a zoomed screen: the note or a prompt
+zoomed() {
+	grep -v '^[[:space:]]*$' "$1" | tail -n 1 |
+		grep -qE '^(zoom \(z returns\)|save preset as:|[a-z_]+ \[[^]]*\] = |.*\.preset exists)'
 }
 # running NAME: the session is there and the explorer has not exited
 running() {
@@ -128,7 +136,7 @@ while read -r kind rest; do
 	fi
 	keys m Escape
 	NCHECK=$((NCHECK + 1))
-	if ! poll m "$POLL" sh -c '! grep -q "vsx explorer: keys" "$1" && head -n 1 "$1" | grep -q "vsx "' sh "$T/screen"; then
+	if ! poll m "$POLL" sh -c '! grep -q "vsx explorer: keys" "$1"' sh "$T/screen" || ! header; then
 		fail "after $what: Esc from the help screen does not return to the main screen ($size); seed $SEED"
 		dump
 		break
