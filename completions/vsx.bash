@@ -84,6 +84,10 @@ _vsx() {
 		_vsx_reply "$pre$cur" $("$vsx" --complete formats 2>/dev/null | sed "s|^|$pre|")
 		return 0
 		;;
+	--theme)
+		_vsx_reply "$pre$cur" $("$vsx" --complete themes 2>/dev/null | sed "s|^|$pre|")
+		return 0
+		;;
 	--metric)
 		if [[ $cmd == plot ]]; then
 			_vsx_reply "$pre$cur" $("$vsx" --complete metrics plot 2>/dev/null | sed "s|^|$pre|")

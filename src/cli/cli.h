@@ -130,6 +130,8 @@ extern const size_t cli_nglobal_options;
 extern const char *const cli_plot_kinds[];
 extern const size_t cli_nplot_kinds;
 extern const char *const cli_formats[2];        /* tsv, csv */
+#define CLI_NTHEMES 4
+extern const char *const cli_themes[CLI_NTHEMES]; /* the explorer's --theme */
 extern const char *const cli_stiffness_keys[4]; /* plot --key */
 /* the keys plot --metric takes (vsx_view_metric_ok), in the table's
  * order; returns their count */

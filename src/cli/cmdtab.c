@@ -41,6 +41,7 @@ const char *const cli_plot_kinds[] = { "bode", "modes", "power", "map", "laws", 
 const size_t cli_nplot_kinds = sizeof cli_plot_kinds / sizeof cli_plot_kinds[0];
 
 const char *const cli_formats[2] = { "tsv", "csv" };
+const char *const cli_themes[CLI_NTHEMES] = { "auto", "dark", "light", "mono" };
 const char *const cli_stiffness_keys[4] = { "k_s", "k_pi", "k_po", "k_p" };
 
 int cli_plot_metrics(const char *names[], int cap)

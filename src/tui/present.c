@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../cli/cli.h"
 #include "tui.h"
 
 #define SWEEP_STEP 0.01 /* of the bar per tick: a hundred ticks end to end */
@@ -96,7 +97,7 @@ int present_key(app *a, int ch)
 		a->theme = (a->theme + 1) % NTHEMES;
 		theme_apply(a);
 		clearok(curscr, TRUE);
-		app_status(a, "theme %s%s", theme_names[a->theme],
+		app_status(a, "theme %s%s", cli_themes[a->theme],
 			   a->has_colors ? "" : " (this terminal shows no colours)");
 		return TUI_HANDLED;
 	case 'w':

@@ -5,9 +5,10 @@
 #include <curses.h>
 #include <string.h>
 
+#include "../cli/cli.h" /* cli_themes: the names, one list for --theme and its completion */
 #include "tui.h"
 
-const char *const theme_names[NTHEMES] = { "auto", "dark", "light", "mono" };
+_Static_assert(NTHEMES == CLI_NTHEMES, "a name for each theme");
 
 /* VSX_COL_* (default, red, green, yellow, blue, magenta, cyan, white)
  * to ANSI colours; -1: the terminal's own foreground */
@@ -22,7 +23,7 @@ static const short background[NTHEMES] = { -1, 0, 15, -1 };
 int theme_find(const char *name)
 {
 	for (int t = 0; t < NTHEMES; t++)
-		if (!strcmp(name, theme_names[t]))
+		if (!strcmp(name, cli_themes[t]))
 			return t;
 	return -1;
 }

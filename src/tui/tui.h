@@ -101,8 +101,8 @@ typedef struct {
 	hit_box topo[VSX_NTOPOLOGY];
 } layout;
 
+/* in the order of their names, cli_themes */
 enum { THEME_AUTO, THEME_DARK, THEME_LIGHT, THEME_MONO, NTHEMES };
-extern const char *const theme_names[NTHEMES];
 
 struct app {
 	tui_state s;          /* only through app_commit */

@@ -40,7 +40,9 @@ if ! command -v bash >/dev/null 2>&1; then
 	echo "complete: bash not found, the completion cases skipped"
 else
 	comp "commands" "report" re
-	comp "commands and global options" "--help --tour --version" --
+	comp "commands and global options" "--help --tour --version --theme --no-mouse" --
+	comp "--theme: the themes" "auto dark light mono" --theme ""
+	comp "--theme l" "light" --theme l
 	comp "-s: every key, = to follow" "$(printf '%s= ' $KEYS)" report -s ""
 	comp "-s: the stiffnesses and the torque constant" "k_s= k_pi= k_po= k_p= k_t=" report -s k_
 	comp "--set: the same keys" "k_s= k_pi= k_po= k_p= k_t=" bode --set k_
@@ -56,7 +58,8 @@ else
 	comp "--y f" "freq_hz:" map --x k_s : 1 : 2 : 3 --y f
 	comp "--z=k_p" "k_p: k_pi: k_po:" map --z = k_p
 	comp "--x k_s:1: numbers" "" map --x k_s : 1
-	comp "plot: the seven pictures" "bode modes power map laws drive spectrum" plot ""
+	comp "plot: the eight pictures" "bode modes power map laws drive spectrum time" plot ""
+	comp "plot --pin: presets by name" "fig6a-sea fig6b-pea" plot bode --pin fig6
 	comp "plot --metric p_: the power figures" "p_avg_w p_peak_w p_pos_w p_elec_w p_joule_w" \
 		plot power --metric p_
 	comp "plot --metric=i: the currents" "i_rms_a i_peak_a" plot map --metric = i
@@ -101,7 +104,7 @@ for c in report bode map laws batch plot; do
 		grep -q "unknown option" "$T/err" && fail "vsx --complete options $c offers $o, which vsx $c refuses: $(head -c 200 "$T/err")"
 	done
 done
-ok --complete options && is "vsx --complete options: vsx's own" "$(sorted "$(cat "$T/out")")" "$(sorted "--help -h --version --tour")"
+ok --complete options && is "vsx --complete options: vsx's own" "$(sorted "$(cat "$T/out")")" "$(sorted "--help -h --version --tour --theme --no-mouse")"
 ok --complete keys && is "vsx --complete keys: the documented keys" "$(sorted "$(cat "$T/out")")" "$(sorted "$KEYS")"
 ok --complete values amp_deg && is "vsx --complete values amp_deg: a number, no words" "$(cat "$T/out")" ""
 ok --complete values no_such_key && is "vsx --complete values of no key: nothing" "$(cat "$T/out")" ""
