@@ -49,7 +49,7 @@ void vsx_plot_key(vsx_plot *p, const char *glyph, int color, const char *label);
 /* The style of the series added last: solid (the default), dashed (a
  * reference line; legend ┄o┄, ASCII ' o '), or stems: a vertical line
  * from the frame's bottom to each point, the series' glyph on top. */
-enum { VSX_LINE_SOLID, VSX_LINE_DASHED, VSX_LINE_STEMS };
+enum { VSX_LINE_SOLID, VSX_LINE_DASHED, VSX_LINE_STEMS, VSX_LINE_DOTTED };
 void vsx_plot_style(vsx_plot *p, int style);
 /* Heat map of z (ny rows x nx columns, row 0 at ymin) spanning the
  * x/y ranges, shaded from zmin (blank) to zmax (the densest glyph); zlog

@@ -28,20 +28,22 @@ const cli_option cli_options[] = {
 	{ OPT_OUTDIR, "-o" }, { OPT_OUTDIR, "--output" },
 	{ OPT_PLOT, "--width" }, { OPT_PLOT, "--height" }, { OPT_PLOT, "--ascii" },
 	{ OPT_PLOT, "--color" }, { OPT_PLOT, "--no-color" }, { OPT_PLOT, "--key" },
-	{ OPT_PLOT, "--svg" }, { OPT_PLOT, "--metric" },
+	{ OPT_PLOT, "--svg" }, { OPT_PLOT, "--metric" }, { OPT_PLOT, "--pin" },
 	{ OPT_OPTIM, "--vary" }, { OPT_OPTIM, "--robust" }, { OPT_OPTIM, "--over" },
 };
 const size_t cli_noptions = sizeof cli_options / sizeof cli_options[0];
 
 /* the options of vsx itself, before a command */
-const char *const cli_global_options[] = { "--help", "-h", "--version", "--tour" };
+const char *const cli_global_options[] = { "--help", "-h", "--version", "--tour", "--theme",
+					    "--no-mouse" };
 const size_t cli_nglobal_options = sizeof cli_global_options / sizeof cli_global_options[0];
 
 const char *const cli_plot_kinds[] = { "bode", "modes", "power", "map", "laws", "drive",
-				       "spectrum" };
+				       "spectrum", "time" };
 const size_t cli_nplot_kinds = sizeof cli_plot_kinds / sizeof cli_plot_kinds[0];
 
 const char *const cli_formats[2] = { "tsv", "csv" };
+const char *const cli_themes[CLI_NTHEMES] = { "auto", "dark", "light", "mono" };
 const char *const cli_stiffness_keys[4] = { "k_s", "k_pi", "k_po", "k_p" };
 
 int cli_plot_metrics(const char *names[], int cap)

@@ -9,8 +9,10 @@
 #include "cli.h"
 #include "vsx/num.h"
 #include "vsx/power.h"
+#include "vsx/places.h"
 #include "vsx/suggest.h"
 #include "vsx/text.h"
+#include "vsx/traj.h"
 #include "vsx/views.h"
 
 
@@ -81,6 +83,25 @@ static int write_svg(const char *path, const vsx_grid *g, int color)
 	return out_file_commit(&f, "plot", st);
 }
 
+/* --pin PRESET: the state to compare with, read over the default (a
+ * picture without the motion draws it at a sine) */
+static int load_pin(const char *name, int moves, vsx_params *pin, vsx_report *r)
+{
+	char path[VSX_PATH_MAX], note[256];
+	vsx_err e;
+	vsx_params_default(pin);
+	if (vsx_places_resolve(name, path, sizeof path, NULL, &e) ||
+	    vsx_preset_read(path, pin, NULL, NULL, &e) || vsx_params_check(pin, &e) ||
+	    (moves && vsx_traj_check(pin, 1, note, sizeof note, &e)))
+		return cli_error("--pin %s: %s", name, e.msg);
+	vsx_params rp = *pin;
+	if (!moves)
+		rp.trajectory = VSX_TRAJ_SINE;
+	if (vsx_report_compute(&rp, r, &e))
+		return cli_error("--pin %s: %s", name, e.msg);
+	return CLI_OK;
+}
+
 int cmd_plot(int argc, char **argv)
 {
 	if (argc < 1 || argv[0][0] == '-') {
@@ -88,7 +109,8 @@ int cmd_plot(int argc, char **argv)
 			help_command("plot", stdout);
 			return CLI_OK;
 		}
-		return cli_error("plot: name a picture: bode, modes, power, map, laws, drive or spectrum");
+		return cli_error("plot: name a picture: bode, modes, power, map, laws, drive, spectrum "
+				 "or time");
 	}
 	int kind = -1;
 	for (size_t k = 0; k < cli_nplot_kinds; k++)
@@ -97,7 +119,7 @@ int cmd_plot(int argc, char **argv)
 	char hint[VSX_SUGGEST_BUF];
 	if (kind < 0)
 		return cli_error("plot: unknown picture '%s' (bode, modes, power, map, laws, drive, "
-				 "spectrum)%s",
+				 "spectrum, time)%s",
 				 argv[0], vsx_suggest_list(argv[0], cli_plot_kinds, cli_nplot_kinds, hint,
 							   sizeof hint));
 	cli_args a;
@@ -111,6 +133,9 @@ int cmd_plot(int argc, char **argv)
 		return CLI_OK;
 	}
 	int metric = !strcmp(a.kind, "power") || !strcmp(a.kind, "map");
+	if (a.pin && !strcmp(a.kind, "spectrum"))
+		return cli_error("plot: --pin applies to bode, modes, power, map, laws, drive and time, "
+				 "not spectrum");
 	if (a.metric >= 0 && !metric)
 		return cli_error("plot: --metric applies to the power and map pictures, not %s", a.kind);
 	int spectrum = !strcmp(a.kind, "spectrum");
@@ -120,7 +145,8 @@ int cmd_plot(int argc, char **argv)
 	if (a.have_format && a.svg)
 		return cli_error("plot: --format prints a table, --svg a picture: one of them");
 	/* bode, modes and laws draw nothing of the motion but its frequency */
-	int moves = metric || spectrum || !strcmp(a.kind, "drive");
+	int moves = metric || !strcmp(a.kind, "spectrum") || !strcmp(a.kind, "drive") ||
+		    !strcmp(a.kind, "time");
 	if (moves && (st = cli_trajectory(&a.p)))
 		return st;
 	if (a.have_format)
@@ -150,8 +176,14 @@ int cmd_plot(int argc, char **argv)
 	char why[64];
 	if (vsx_param_unused_why(&a.p, stiff, why, sizeof why))
 		return cli_error("plot: %s has no effect %s", stiff->name, why);
-	vsx_view v = { &a.p, &r, braille, color, stiff, 1.5707963267948966, -1,
-		       a.metric >= 0 ? (vsx_metric)a.metric : VSX_MET_P_AVG };
+	static vsx_params pin;
+	static vsx_report pr;
+	if (a.pin && (st = load_pin(a.pin, moves, &pin, &pr)))
+		return st;
+	vsx_view v = { .p = &a.p, .r = &r, .braille = braille, .color = color, .stiffness = stiff,
+		       .phase = 1.5707963267948966, .paused = -1,
+		       .metric = a.metric >= 0 ? (vsx_metric)a.metric : VSX_MET_P_AVG,
+		       .pin_p = a.pin ? &pin : NULL, .pin_r = a.pin ? &pr : NULL };
 	vsx_grid g;
 	if (vsx_grid_alloc(&g, w, h) || (a.svg && vsx_grid_record(&g))) {
 		vsx_grid_free(&g);
@@ -177,6 +209,7 @@ int cmd_plot(int argc, char **argv)
 	}
 	case 4: vsx_view_laws(&v, &g); break;
 	case 5: vsx_view_drive(&v, &g); break;
+	case 7: vsx_view_time(&v, &g); break;
 	default: vsx_view_spectrum(&v, &g); break;
 	}
 	if (st == CLI_OK)

@@ -64,6 +64,8 @@ static void series_sample(const vsx_plot *p, const pl_item *it, const char *g, c
 		snprintf(buf, n, "%s%s%s", g, g, g);
 	else if (it->style == VSX_LINE_DASHED)
 		snprintf(buf, n, u ? "\u2504%s\u2504" : "' %s '", *g ? g : (u ? "" : " "));
+	else if (it->style == VSX_LINE_DOTTED)
+		snprintf(buf, n, u ? "\u2508%s\u2508" : ". %s .", *g ? g : (u ? "" : " "));
 	else if (u)
 		snprintf(buf, n, "\u2500%s\u2500", g);
 	else

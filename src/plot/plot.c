@@ -205,7 +205,7 @@ void vsx_plot_key(vsx_plot *p, const char *glyph, int color, const char *label)
 void vsx_plot_style(vsx_plot *p, int style)
 {
 	if (p && p->nitems > 0 && p->items[p->nitems - 1].kind == PL_SERIES &&
-	    style >= VSX_LINE_SOLID && style <= VSX_LINE_STEMS)
+	    style >= VSX_LINE_SOLID && style <= VSX_LINE_DOTTED)
 		p->items[p->nitems - 1].style = style;
 }
 

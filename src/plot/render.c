@@ -144,7 +144,7 @@ typedef struct {
 	double spacing, next, arc;
 	int placed, have_point;
 	double px, py; /* the first visible point */
-	int dashed;
+	int dashed;    /* 0 solid, 1 dashed, 2 dotted */
 	double dash;   /* dots into the dash pattern */
 	vec_pb *b;     /* NULL: not recorded */
 	pl_markers *ms;
@@ -177,11 +177,14 @@ static void canvas_line(const pl_area *a, double x0, double y0, double x1, doubl
 			ink);
 }
 
-/* the dashes of a segment: on for `on` dots of length, off for `off` */
+/* the dashes of a segment: on for `on` dots of length, off for `off`
+ * (wk->dashed 1: dashes, 2: dots) */
 static void dash_segment(const pl_area *a, pl_walk *wk, double x0, double y0, double x1,
 			 double y1, int ink)
 {
-	double on = a->p->mode == VSX_CANVAS_BRAILLE ? 4 : 3, off = 2, period = on + off;
+	int u = a->p->mode == VSX_CANVAS_BRAILLE;
+	double on = wk->dashed == 2 ? 1 : u ? 4 : 3, off = wk->dashed == 2 && u ? 2 : wk->dashed == 2 ? 1 : 2;
+	double period = on + off;
 	double len = hypot(x1 - x0, y1 - y0), s = 0;
 	if (len == 0) {
 		if (fmod(wk->dash, period) < on)
@@ -245,7 +248,7 @@ static void draw_series(const pl_area *a, const pl_item *it, int ink, pl_walk *w
 		draw_stems(a, it, ink, wk);
 		return;
 	}
-	wk->dashed = it->style == VSX_LINE_DASHED;
+	wk->dashed = it->style == VSX_LINE_DASHED ? 1 : it->style == VSX_LINE_DOTTED ? 2 : 0;
 	double px = 0, py = 0;
 	int run = 0;
 	for (int k = 0; k <= it->n; k++) {
@@ -370,6 +373,7 @@ static void draw_lines(const pl_area *a, pl_markers *ms)
 		if (wk.glyph && !wk.placed && wk.have_point)
 			add_marker(ms, a, wk.px, wk.py, wk.glyph, it->color);
 		int style = it->style == VSX_LINE_DASHED ? VEC_DASHED
+			    : it->style == VSX_LINE_DOTTED ? VEC_DOTTED
 			    : it->style == VSX_LINE_STEMS ? VEC_STEMS : VEC_SOLID;
 		if (wk.b)
 			vec_path(a->c->g, &b, ink, style | (p->heat ? VEC_CASED : 0));

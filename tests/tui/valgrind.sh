@@ -1,7 +1,8 @@
 # The explorer under valgrind (memcheck) in one session: start, every
 # pane (the map computed on its worker thread, the power sweeps, both also
-# of the drive's metrics), keys
-# that change the parameters, a typed value, the open list, a save, the
+# of the drive's metrics, the Time pane), keys
+# that change the parameters, a pin and its ghosts, the cursor and its
+# snap, a zoom, a theme, a sweep, a typed value, the open list, a save, the
 # help and the tour, a resize, quit; valgrind must report no error (an
 # uninitialised byte read, an invalid access). Leaks are left to make
 # asan (LeakSanitizer): ncurses keeps memory to the end by design.
@@ -33,7 +34,13 @@ keys v 3
 see v "m m: pane 3 of P_elec" "P_elec over frequency"
 keys v m 6
 see v "pane 6: the drive" "motor torque over speed"
-keys v m
+keys v m 7 P Tab l Tab
+see v "pane 7 with a pin: the ghosts" "pin tau_i"
+keys v c '>' z t
+see v "z: the cursor line" "cursor t "
+keys v z t t t Down w
+see v "w: the sweep" "sweeping freq_hz"
+keys v x X
 keys v 5 g i Down = C-u
 text v 1.25
 keys v Enter Tab Right Tab a u
