@@ -131,7 +131,7 @@ static const struct {
 	  "--metric KEY: the report key the power and map pictures draw (default\n"
 	  "p_avg_w; p_peak_w p_pos_w p_elec_w p_joule_w tau_rms_nm tau_peak_nm\n"
 	  "qd_peak_rads i_rms_a i_peak_a u_peak_v).\n"
-	  "--pin PRESET: that preset's curves too (read over the default), dashed and\n"
+	  "--pin PRESET: that preset's curves too (read over the default), dotted and\n"
 	  "named 'pin ...' in the legend, as the explorer's P pins a state; not spectrum.\n"
 	  "--svg FILE (- for standard output): the same picture as an SVG file for slides\n"
 	  "and documents, W x H cells (default 100 x 30) of 8 x 16 px, the curves as lines\n"

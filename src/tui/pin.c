@@ -8,7 +8,7 @@
 
 static void describe(const vsx_params *p, char *buf, size_t len)
 {
-	snprintf(buf, len, "%s at %.4g Hz", vsx_topology_names[p->topology], p->freq_hz);
+	snprintf(buf, len, "%s at %.5g Hz", vsx_topology_names[p->topology], p->freq_hz);
 }
 
 int pin_key(app *a, int ch)
@@ -36,7 +36,7 @@ int pin_key(app *a, int ch)
 	if (ch == 'P' && same)
 		app_status(a, "pinned already: the pin is the live state");
 	else if (ch == 'P')
-		app_status(a, "pinned %s: its curves stay, dashed (pin ...); x swaps, X unpins", live);
+		app_status(a, "pinned %s: its curves stay, dotted (pin ...); x swaps, X unpins", live);
 	else if (ch == 'x')
 		app_status(a, "swapped: live %s, pinned %s", live, pin);
 	else

@@ -17,6 +17,7 @@ static struct {
 	char input[128];
 	int len;
 	int over;            /* characters typed past input's end */
+	int refused;         /* save: the name was refused, the status says why */
 } ed;
 
 int prompt_active(void)
@@ -29,6 +30,7 @@ void prompt_start(app *a, int kind, const char *initial)
 	(void)a;
 	ed.kind = kind;
 	ed.confirm_replace = 0;
+	ed.refused = 0;
 	snprintf(ed.input, sizeof ed.input, "%s", initial);
 	ed.len = (int)strlen(ed.input);
 	ed.over = 0;
@@ -53,18 +55,20 @@ static int save(app *a)
 	size_t n = strlen(name);
 	if (n > 7 && !strcmp(name + n - 7, ".preset"))
 		name[n - 7] = '\0', typed -= 7;
-	if (typed > PRESET_NAME_MAX) {
-		app_status(a, "not saved: a name of at most %d characters please, got %d",
-			   PRESET_NAME_MAX, typed);
-		return TUI_HANDLED;
-	}
-	if (!valid_name(name)) {
-		app_status(a, "not saved: a name of letters, digits, - _ . please");
+	if (typed > PRESET_NAME_MAX || !valid_name(name)) { /* the prompt stays, with the name */
+		if (typed > PRESET_NAME_MAX)
+			app_status(a, "not saved: a name of at most %d characters please, got %d",
+				   PRESET_NAME_MAX, typed);
+		else
+			app_status(a, "not saved: a name of letters, digits, - _ . please");
+		ed.kind = PROMPT_SAVE;
+		ed.refused = 1;
 		return TUI_HANDLED;
 	}
 	vsx_err e;
-	char desc[200];
-	snprintf(desc, sizeof desc, "%s: saved from the vsx explorer", name);
+	char desc[200], label[64];
+	readout_state(&a->s.p, label, sizeof label);
+	snprintf(desc, sizeof desc, "%s: %s, saved from the vsx explorer", name, label);
 	if (vsx_preset_check(&a->s.p, desc, &e)) {
 		app_status(a, "NOT SAVED: %s", e.msg);
 		return TUI_HANDLED;
@@ -150,17 +154,20 @@ int prompt_key(app *a, int ch)
 	case KEY_BACKSPACE:
 	case 127:
 	case 8:
+		ed.refused = 0;
 		if (ed.over > 0)
 			ed.over--;
 		else if (ed.len > 0)
 			ed.input[--ed.len] = '\0';
 		return TUI_HANDLED;
 	case 21: /* ^U */
+		ed.refused = 0;
 		ed.len = ed.over = 0;
 		ed.input[0] = '\0';
 		return TUI_HANDLED;
 	default:
 		ed.confirm_replace = 0;
+		ed.refused = 0;
 		if (ch < 32 || ch >= 127)
 			return TUI_HANDLED;
 		/* past the buffer: counted, so that Enter refuses rather than
@@ -177,7 +184,7 @@ int prompt_key(app *a, int ch)
 
 void prompt_draw(const app *a, int row)
 {
-	char s[256];
+	char s[sizeof a->status + 256];
 	if (ed.confirm_replace) { /* the question */
 		blit_text(a, row, 0, a->cols, a->status, VSX_COL_YELLOW, VSX_ATTR_BOLD);
 		return;
@@ -189,7 +196,7 @@ void prompt_draw(const app *a, int row)
 		snprintf(s, sizeof s, "%s [%s] = %s%s_   (Enter sets, Esc cancels)",
 			 a->sliders[a->sel].pi->name, a->sliders[a->sel].pi->unit, ed.input, over);
 	else
-		snprintf(s, sizeof s, "save preset as: %s%s_   (Enter saves, Esc cancels)", ed.input,
-			 over);
+		snprintf(s, sizeof s, "%s%ssave preset as: %s%s_   (Enter saves, Esc cancels)",
+			 ed.refused ? a->status : "", ed.refused ? " | " : "", ed.input, over);
 	blit_text(a, row, 0, a->cols, s, VSX_COL_YELLOW, VSX_ATTR_BOLD);
 }

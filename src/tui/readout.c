@@ -7,13 +7,23 @@
 
 #include "tui.h"
 
-/* four significant digits: the readout must fit 80 columns */
-static void short_val(char *buf, size_t len, double v, const char *unit)
+/* five significant digits, trailing zeros kept (67.000: the digits
+ * shown are the digits known); 0 as it is, - for nan */
+void readout_num(char *buf, size_t len, double v)
 {
 	if (isnan(v))
 		snprintf(buf, len, "-");
+	else if (v == 0)
+		snprintf(buf, len, "0");
 	else
-		snprintf(buf, len, "%.4g%s%s", v, unit[0] ? " " : "", unit);
+		snprintf(buf, len, "%#.5g", v);
+}
+
+static void short_val(char *buf, size_t len, double v, const char *unit)
+{
+	char n[16];
+	readout_num(n, sizeof n, v);
+	snprintf(buf, len, "%s%s%s", n, unit[0] && !isnan(v) ? " " : "", isnan(v) ? "" : unit);
 }
 
 /* items joined by two blanks, or one where that is too wide; the items
@@ -93,8 +103,10 @@ void readout_drive(const app *a, char *out, size_t len)
 	snprintf(it[n++], sizeof it[0], "%s %s", mi->label, v1);
 	short_val(v1, sizeof v1, a->live.metric_dd, mi->unit);
 	snprintf(it[n++], sizeof it[0], "dd %s", v1);
-	if (isfinite(v / a->live.metric_dd))
-		snprintf(it[n++], sizeof it[0], "x%.4g", v / a->live.metric_dd);
+	if (isfinite(v / a->live.metric_dd)) {
+		short_val(v1, sizeof v1, v / a->live.metric_dd, "");
+		snprintf(it[n++], sizeof it[0], "x%s", v1);
+	}
 	short_val(v1, sizeof v1, r->drive.tau_rms, "Nm");
 	snprintf(it[n++], sizeof it[0], "tau_rms %s", v1);
 	short_val(v1, sizeof v1, r->drive.i_peak, "A");
@@ -105,25 +117,32 @@ void readout_drive(const app *a, char *out, size_t len)
 }
 
 
+/* "sea k_s=50 2.5 Hz g off": the topology, its stiffnesses (as the
+ * sliders show them), the frequency and what is switched off */
+void readout_state(const vsx_params *p, char *out, size_t len)
+{
+	int used = snprintf(out, len, "%s", vsx_topology_names[p->topology]);
+	static const char *const keys[] = { "k_s", "k_pi", "k_po", "k_p" };
+	for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+		const vsx_param_info *pi = vsx_param_find(keys[k]);
+		if (vsx_param_applies(p, pi) && used >= 0 && (size_t)used < len)
+			used += snprintf(out + used, len - (size_t)used, " %s=%.5g", keys[k],
+					 vsx_param_get_double(p, pi));
+	}
+	if (used >= 0 && (size_t)used < len)
+		snprintf(out + used, len - (size_t)used, " %.5g Hz%s%s", p->freq_hz,
+			 p->gravity ? "" : " g off", p->input_inertia ? "" : " i off");
+}
+
 /* "pin sea k_s=50 2.5 Hz  P_avg 323 W  live/pin 0.2476  f_n ...": what
  * was pinned, its metric and the live one's ratio to it first */
 void readout_pin(const app *a, char *out, size_t len)
 {
-	const vsx_params *p = &a->s.pin;
 	const derived *d = &a->pinned;
-	char it[6][64], v1[32];
-	int n = 0, used;
-	used = snprintf(it[n], sizeof it[0], "pin %s", vsx_topology_names[p->topology]);
-	static const char *const keys[] = { "k_s", "k_pi", "k_po", "k_p" };
-	for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
-		const vsx_param_info *pi = vsx_param_find(keys[k]);
-		if (vsx_param_applies(p, pi) && used < 48)
-			used += snprintf(it[n] + used, sizeof it[0] - (size_t)used, " %s=%.4g", keys[k],
-					 vsx_param_get_double(p, pi));
-	}
-	snprintf(it[n] + used, sizeof it[0] - (size_t)used, " %.4g Hz%s%s", p->freq_hz,
-		 p->gravity ? "" : " g off", p->input_inertia ? "" : " i off");
-	n++;
+	char it[6][64], v1[32], st[56];
+	int n = 0;
+	readout_state(&a->s.pin, st, sizeof st);
+	snprintf(it[n++], sizeof it[0], "pin %s", st);
 	if (!d->ok) {
 		snprintf(it[n++], sizeof it[0], "%.60s", d->err);
 		readout_fit(out, len, a->cols, it, n);
@@ -132,8 +151,10 @@ void readout_pin(const app *a, char *out, size_t len)
 	const vsx_metric_info *mi = &vsx_metric_table[a->metric];
 	short_val(v1, sizeof v1, d->metric, mi->unit);
 	snprintf(it[n++], sizeof it[0], "%s %s", mi->label, v1);
-	if (a->live.ok && isfinite(a->live.metric / d->metric))
-		snprintf(it[n++], sizeof it[0], "live/pin %.4g", a->live.metric / d->metric);
+	if (a->live.ok && isfinite(a->live.metric / d->metric)) {
+		short_val(v1, sizeof v1, a->live.metric / d->metric, "");
+		snprintf(it[n++], sizeof it[0], "live/pin %s", v1);
+	}
 	const vsx_modes *m = &d->rep.modes;
 	pair(it[n++], sizeof it[0], "f_n", m->f_n1, m->f_n2, "Hz");
 	if (!isnan(m->f_a)) {

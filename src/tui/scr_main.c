@@ -15,7 +15,7 @@ static void fmt_val(char *buf, size_t len, double v, const char *unit)
 	if (isnan(v))
 		snprintf(buf, len, "-");
 	else
-		snprintf(buf, len, "%.6g%s%s", v, unit[0] ? " " : "", unit);
+		snprintf(buf, len, "%.5g%s%s", v, unit[0] ? " " : "", unit); /* the readout's digits */
 }
 
 static void draw_header(const app *a, const layout *l)
@@ -58,6 +58,8 @@ static void draw_slider(const app *a, const layout *l, int i)
 	int pos = (int)lround(vsx_slider_fraction(s, v) * (b->width - 1));
 	for (int k = 0; k < b->width; k++)
 		bar[k] = k < pos ? '=' : k == pos ? '|' : '-';
+	if (v < s->lo || v > s->hi) /* a typed value off the bar: an arrow at its end */
+		bar[v < s->lo ? 0 : b->width - 1] = v < s->lo ? '<' : '>';
 	bar[b->width] = '\0';
 	blit_text(a, b->row, 2, (int)strlen(lo), lo, 0, 0);
 	blit_text(a, b->row, b->col - 1, 1, "[", 0, 0);
@@ -137,6 +139,22 @@ static void draw_readout(const app *a, const layout *l)
 	}
 }
 
+/* below 80x24: the slider, what the last key did, and the longest
+ * hint that fits whole */
+static void small_hint(char *s, size_t len, int cols, const char *val, const char *status)
+{
+	static const char *const hint[] = {
+		"small terminal: sliders and diagram hidden (80x24 shows them)",
+		"small terminal: 80x24 shows the sliders", "80x24 shows the sliders", "" };
+	int used = snprintf(s, len, "%s%s%s", val, status, status[0] ? " | " : "");
+	for (size_t i = 0; i < sizeof hint / sizeof hint[0]; i++)
+		if (used + (int)strlen(hint[i]) <= cols || !hint[i][0]) {
+			if (used >= 0 && (size_t)used < len)
+				snprintf(s + used, len - (size_t)used, "%s", hint[i]);
+			break;
+		}
+}
+
 static void draw_status(const app *a, const layout *l)
 {
 	int row = a->rows - 1;
@@ -154,8 +172,7 @@ static void draw_status(const app *a, const layout *l)
 	if (a->zoom) /* first, so that a narrow screen still says it */
 		snprintf(s, sizeof s, "zoom (z returns) | %s%s", val, a->status);
 	else if (!l->left && val[0])
-		snprintf(s, sizeof s, "%ssmall terminal: sliders and diagram hidden (80x24 shows them) | %s",
-			 val, a->status);
+		small_hint(s, sizeof s, a->cols, val, a->status);
 	else
 		snprintf(s, sizeof s, "%s", a->status);
 	blit_text(a, row, 0, a->cols, s, 0, 0);
@@ -304,6 +321,10 @@ static int select_key(app *a, int dir)
 		a->sel = -1;
 	if (a->sel >= a->nsliders)
 		a->sel = a->nsliders - 1;
+	if (a->sel < 0)
+		app_status(a, "topology row: left/right choose");
+	else
+		app_status(a, "%s selected", a->sliders[a->sel].pi->name);
 	return TUI_HANDLED;
 }
 

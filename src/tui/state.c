@@ -11,7 +11,8 @@
 
 static void sliders(app *a)
 {
-	static const char *const keys[] = { "k_s", "k_pi", "k_po", "k_p", "freq_hz", "amp_deg" };
+	/* the springs in the diagram's order, left to right */
+	static const char *const keys[] = { "k_pi", "k_s", "k_po", "k_p", "freq_hz", "amp_deg" };
 	const vsx_param_info *was = a->sel >= 0 && a->sel < a->nsliders ? a->sliders[a->sel].pi : NULL;
 	a->nsliders = 0;
 	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
@@ -19,8 +20,10 @@ static void sliders(app *a)
 		if (pi && vsx_param_applies(&a->s.p, pi))
 			vsx_slider_init(&a->sliders[a->nsliders++], pi);
 	}
-	/* the same key stays selected where the topology has it */
-	for (int i = 0; was && i < a->nsliders; i++)
+	/* the same key stays selected where the topology has it; k_s at first */
+	if (!was)
+		was = vsx_param_find("k_s");
+	for (int i = 0; i < a->nsliders; i++)
 		if (a->sliders[i].pi == was)
 			a->sel = i;
 	if (a->sel >= a->nsliders)

@@ -188,11 +188,11 @@ void vsx_view_map(const vsx_view *a, const vsx_map *m, const char *status, vsx_g
 		}
 	laws_overlay(a, pl, ax, 1);
 	double cx = vsx_param_get_double(a->p, xi), cy = vsx_param_get_double(a->p, yi);
+	int pinned = a->pin_p && a->pin_p->topology == a->p->topology; /* same axes */
+	if (pinned) /* a mark, as now: a one-point line has no cell in ASCII; now is drawn over it */
+		vsx_plot_mark(pl, vsx_param_get_double(a->pin_p, xi),
+			      vsx_param_get_double(a->pin_p, yi), "^", VSX_COL_MAGENTA);
 	vsx_plot_mark(pl, cx, cy, now, VSX_COL_GREEN);
-	if (a->pin_p && a->pin_p->topology == a->p->topology) { /* its point on the same axes */
-		double px = vsx_param_get_double(a->pin_p, xi), py = vsx_param_get_double(a->pin_p, yi);
-		vsx_plot_series(pl, 1, &px, &py, VSX_COL_MAGENTA, "pin");
-	}
 	vsx_view_cursor(a, pl);
 	int off = cx < xi->lo || cx > xi->hi || cy < yi->lo || cy > yi->hi;
 	char k0[64];
@@ -201,6 +201,8 @@ void vsx_view_map(const vsx_view *a, const vsx_map *m, const char *status, vsx_g
 		vsx_plot_key(pl, dot, VSX_COL_DEFAULT, k0);
 	}
 	vsx_plot_key(pl, now, VSX_COL_GREEN, off ? "now: off the map" : "now");
+	if (pinned)
+		vsx_plot_key(pl, "^", VSX_COL_MAGENTA, "pin");
 	vsx_plot_render(pl, g, 0, 0);
 	vsx_plot_free(pl);
 	if (zmin <= zmax)
