@@ -8,7 +8,7 @@
 
 static void describe(const vsx_params *p, char *buf, size_t len)
 {
-	snprintf(buf, len, "%s at %.5g Hz", vsx_topology_names[p->topology], p->freq_hz);
+	snprintf(buf, len, "%s at %.4g Hz", vsx_topology_names[p->topology], p->freq_hz);
 }
 
 int pin_key(app *a, int ch)

@@ -196,7 +196,7 @@ void prompt_draw(const app *a, int row)
 		snprintf(s, sizeof s, "%s [%s] = %s%s_   (Enter sets, Esc cancels)",
 			 a->sliders[a->sel].pi->name, a->sliders[a->sel].pi->unit, ed.input, over);
 	else
-		snprintf(s, sizeof s, "%s%ssave preset as: %s%s_   (Enter saves, Esc cancels)",
-			 ed.refused ? a->status : "", ed.refused ? " | " : "", ed.input, over);
+		snprintf(s, sizeof s, "save preset as: %s%s_   (%s)", ed.input, over,
+			 ed.refused ? a->status : "Enter saves, Esc cancels");
 	blit_text(a, row, 0, a->cols, s, VSX_COL_YELLOW, VSX_ATTR_BOLD);
 }

@@ -3,12 +3,13 @@
  * items from the end. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "tui.h"
 
-/* five significant digits, trailing zeros kept (67.000: the digits
- * shown are the digits known); 0 as it is, - for nan */
+/* four significant digits, trailing zeros kept (67.00: every digit
+ * shown is known; five would not fit 80 columns); 0 as it is, - for nan */
 void readout_num(char *buf, size_t len, double v)
 {
 	if (isnan(v))
@@ -16,7 +17,17 @@ void readout_num(char *buf, size_t len, double v)
 	else if (v == 0)
 		snprintf(buf, len, "0");
 	else
-		snprintf(buf, len, "%#.5g", v);
+		snprintf(buf, len, "%#.4g", v);
+}
+
+/* a slider's value: exact where six significant digits are (a step, a
+ * typed 123.25), else the readout's four (a snap to a law: 119.4 on
+ * both) */
+void readout_value(char *buf, size_t len, double v)
+{
+	snprintf(buf, len, "%.6g", v);
+	if (strtod(buf, NULL) != v)
+		snprintf(buf, len, "%.4g", v);
 }
 
 static void short_val(char *buf, size_t len, double v, const char *unit)
@@ -59,6 +70,21 @@ static void pair(char *out, size_t len, const char *name, double v1, double v2, 
 		 unit[0] && any ? " " : "", any ? unit : "");
 }
 
+/* the items fitted, item k replaced by its shorter form (a unit left
+ * out) where that keeps two blanks or keeps an item that would drop */
+static void fit_short(char *out, size_t len, int width, char it[][64], int n, int k,
+		      const char *shorter)
+{
+	char with[256];
+	int gap = readout_fit(with, sizeof with, width, it, n);
+	if (gap < 2) {
+		snprintf(it[k], sizeof it[k], "%s", shorter);
+		if (readout_fit(out, len, width, it, n) == 2 || !gap)
+			return;
+	}
+	snprintf(out, len, "%s", with);
+}
+
 /* the model's line: frequencies, mode shapes, laws; the unit of the
  * laws goes before a law does */
 void readout_model(const app *a, char *out, size_t len)
@@ -79,15 +105,10 @@ void readout_model(const app *a, char *out, size_t len)
 	short_val(v2, sizeof v2, r->laws.k_s_natural, "Nm/rad");
 	snprintf(it[3], sizeof it[3], "k_s,a %s", v1);
 	snprintf(it[4], sizeof it[4], "k_s,n %s", v2);
-	char with[256];
-	int gap = readout_fit(with, sizeof with, a->cols, it, 5);
-	if (gap < 2) { /* two blanks without the unit, before one blank with it */
-		short_val(v2, sizeof v2, r->laws.k_s_natural, "");
-		snprintf(it[4], sizeof it[4], "k_s,n %s", v2);
-		if (readout_fit(out, len, a->cols, it, 5) == 2 || !gap)
-			return;
-	}
-	snprintf(out, len, "%s", with);
+	char bare[64];
+	short_val(v2, sizeof v2, r->laws.k_s_natural, "");
+	snprintf(bare, sizeof bare, "k_s,n %s", v2); /* before one blank with the unit */
+	fit_short(out, len, a->cols, it, 5, 4, bare);
 }
 
 /* the motion's line: the metric, the direct drive's value of it and
@@ -101,6 +122,9 @@ void readout_drive(const app *a, char *out, size_t len)
 	int n = 0;
 	short_val(v1, sizeof v1, v, mi->unit);
 	snprintf(it[n++], sizeof it[0], "%s %s", mi->label, v1);
+	char dd[64];
+	short_val(v1, sizeof v1, a->live.metric_dd, "");
+	snprintf(dd, sizeof dd, "dd %s", v1); /* without the metric's unit where that fits better */
 	short_val(v1, sizeof v1, a->live.metric_dd, mi->unit);
 	snprintf(it[n++], sizeof it[0], "dd %s", v1);
 	if (isfinite(v / a->live.metric_dd)) {
@@ -113,7 +137,7 @@ void readout_drive(const app *a, char *out, size_t len)
 	snprintf(it[n++], sizeof it[0], "I_peak %s", v1);
 	if (!isnan(r->drive.ok))
 		snprintf(it[n++], sizeof it[0], "%s", r->drive.ok > 0 ? "drive ok" : "over limit");
-	readout_fit(out, len, a->cols, it, n);
+	fit_short(out, len, a->cols, it, n, 1, dd);
 }
 
 
@@ -125,13 +149,16 @@ void readout_state(const vsx_params *p, char *out, size_t len)
 	static const char *const keys[] = { "k_s", "k_pi", "k_po", "k_p" };
 	for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
 		const vsx_param_info *pi = vsx_param_find(keys[k]);
+		char v[32];
+		readout_value(v, sizeof v, vsx_param_get_double(p, pi));
 		if (vsx_param_applies(p, pi) && used >= 0 && (size_t)used < len)
-			used += snprintf(out + used, len - (size_t)used, " %s=%.5g", keys[k],
-					 vsx_param_get_double(p, pi));
+			used += snprintf(out + used, len - (size_t)used, " %s=%s", keys[k], v);
 	}
+	char f[32];
+	readout_value(f, sizeof f, p->freq_hz);
 	if (used >= 0 && (size_t)used < len)
-		snprintf(out + used, len - (size_t)used, " %.5g Hz%s%s", p->freq_hz,
-			 p->gravity ? "" : " g off", p->input_inertia ? "" : " i off");
+		snprintf(out + used, len - (size_t)used, " %s Hz%s%s", f, p->gravity ? "" : " g off",
+			 p->input_inertia ? "" : " i off");
 }
 
 /* "pin sea k_s=50 2.5 Hz  P_avg 323 W  live/pin 0.2476  f_n ...": what

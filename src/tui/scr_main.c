@@ -14,8 +14,11 @@ static void fmt_val(char *buf, size_t len, double v, const char *unit)
 {
 	if (isnan(v))
 		snprintf(buf, len, "-");
-	else
-		snprintf(buf, len, "%.5g%s%s", v, unit[0] ? " " : "", unit); /* the readout's digits */
+	else {
+		char n[32];
+		readout_value(n, sizeof n, v);
+		snprintf(buf, len, "%s%s%s", n, unit[0] ? " " : "", unit);
+	}
 }
 
 static void draw_header(const app *a, const layout *l)
@@ -139,20 +142,20 @@ static void draw_readout(const app *a, const layout *l)
 	}
 }
 
-/* below 80x24: the slider, what the last key did, and the longest
- * hint that fits whole */
+/* below 80x24: the slider, the longest note on what is hidden that
+ * fits whole, then what the last key did */
 static void small_hint(char *s, size_t len, int cols, const char *val, const char *status)
 {
 	static const char *const hint[] = {
 		"small terminal: sliders and diagram hidden (80x24 shows them)",
-		"small terminal: 80x24 shows the sliders", "80x24 shows the sliders", "" };
-	int used = snprintf(s, len, "%s%s%s", val, status, status[0] ? " | " : "");
-	for (size_t i = 0; i < sizeof hint / sizeof hint[0]; i++)
-		if (used + (int)strlen(hint[i]) <= cols || !hint[i][0]) {
-			if (used >= 0 && (size_t)used < len)
-				snprintf(s + used, len - (size_t)used, "%s", hint[i]);
-			break;
-		}
+		"small terminal: sliders and diagram hidden", "small terminal: sliders hidden", "" };
+	size_t i = 0, after = status[0] ? strlen(status) + 3 : 0;
+	while (hint[i][0] && strlen(val) + strlen(hint[i]) + after > (size_t)cols)
+		i++;
+	if (!hint[i][0]) /* the status does not fit beside any: it comes last, cut */
+		for (i = 0; hint[i][0] && strlen(val) + strlen(hint[i]) > (size_t)cols;)
+			i++;
+	snprintf(s, len, "%s%s%s%s", val, hint[i], hint[i][0] && status[0] ? " | " : "", status);
 }
 
 static void draw_status(const app *a, const layout *l)

@@ -20,10 +20,8 @@ static void sliders(app *a)
 		if (pi && vsx_param_applies(&a->s.p, pi))
 			vsx_slider_init(&a->sliders[a->nsliders++], pi);
 	}
-	/* the same key stays selected where the topology has it; k_s at first */
-	if (!was)
-		was = vsx_param_find("k_s");
-	for (int i = 0; i < a->nsliders; i++)
+	/* the same key stays selected where the topology has it */
+	for (int i = 0; was && i < a->nsliders; i++)
 		if (a->sliders[i].pi == was)
 			a->sel = i;
 	if (a->sel >= a->nsliders)
@@ -38,6 +36,9 @@ void app_init(app *a, const vsx_params *p)
 	a->mouse = 1;
 	a->cursor = 0.5;
 	sliders(a);
+	for (int i = 0; i < a->nsliders; i++) /* k_s first, where there is one */
+		if (!strcmp(a->sliders[i].pi->name, "k_s"))
+			a->sel = i;
 	mapjob_init(&a->job);
 	a->stale = STALE_LIVE | STALE_PIN;
 }

@@ -236,7 +236,8 @@ void open_free(void);
 void readout_model(const app *a, char *out, size_t len);
 void readout_drive(const app *a, char *out, size_t len);
 void readout_pin(const app *a, char *out, size_t len);
-void readout_num(char *buf, size_t len, double v);                  /* 5 digits, 67.000 */
+void readout_num(char *buf, size_t len, double v);                  /* 4 digits, 67.00 */
+void readout_value(char *buf, size_t len, double v);                /* a slider's */
 void readout_state(const vsx_params *p, char *out, size_t len);     /* sea k_s=50 2.5 Hz */
 /* items joined by two blanks, or one where that is too wide; the items
  * that do not fit whole are left out. Returns the gap, 0 when items

@@ -201,7 +201,7 @@ static void pin_line(const vsx_view *a, vsx_grid *g, int row)
 	const vsx_modes *m = &a->pin_r->modes;
 	char s[200];
 	if (isnan(m->f_n2))
-		snprintf(s, sizeof s, "pin %s: one mode, f_n1 %.4g Hz",
+		snprintf(s, sizeof s, "pin %s: one mode, f_n %.4g Hz",
 			 vsx_topology_names[a->pin_p->topology], m->f_n1);
 	else
 		snprintf(s, sizeof s, "pin %s: f_n %.4g %.4g Hz, u %.4g %.4g",

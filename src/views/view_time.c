@@ -124,8 +124,11 @@ static void one_plot(const vsx_view *a, vsx_grid *g, int kind, int row, int rows
 	int n = lines_of(kind, ln);
 	if (kind == POWER)
 		hatch_negative(pl, s);
-	for (int k = 0; k < n; k++)
+	for (int k = 0; k < n; k++) {
 		vsx_plot_series(pl, NPTS + 1, s->t, s->y[ln[k].which], ln[k].color, ln[k].label);
+		if (ln[k].dd) /* a reference line, dashed as on the Power pane */
+			vsx_plot_style(pl, VSX_LINE_DASHED);
+	}
 	for (int k = 0; pin && k < n; k++)
 		if (!ln[k].dd && !same(s, pin, ln[k].which)) /* none under the very line */
 			vsx_view_ghost(pl, NPTS + 1, pin->t, pin->y[ln[k].which], ln[k].color,

@@ -532,8 +532,8 @@ for unit in deg Nm W A V; do
 	grep -q "^$unit  " "$T/out" || fail "plot time, 45 rows: no y axis in $unit"
 done
 NCHECK=$((NCHECK + 1))
-grep -q -- "'o. q_o  *'x. q_i" "$T/out" && grep -q -- "'o. P  *'x. direct drive" "$T/out" ||
-	fail "plot time: the legends do not name q_o, q_i, P and the direct drive"
+grep -q -- "'o. q_o  *'x. q_i" "$T/out" && grep -q -- "'o. P  *' x ' direct drive" "$T/out" ||
+	fail "plot time: the legends do not name q_o, q_i, P and the direct drive (dashed)"
 ok plot time --ascii --width 80 --height 19
 NCHECK=$((NCHECK + 1))
 grep -q 'torques' "$T/out" && grep -q 'power' "$T/out" && ! grep -q 'angles' "$T/out" ||
@@ -549,10 +549,10 @@ for kind in bode modes power map laws drive time; do
 	case $kind in
 	modes)
 		ok report presets/fig2b-pea.preset
-		want="pin pea: one mode, f_n1 $(val f_n1_hz | awk '{ printf "%.4g", $1 }')"
+		want="pin pea: one mode, f_n $(val f_n1_hz | awk '{ printf "%.4g", $1 }')"
 		;;
 	power) want=". ^ . pin P_avg" ;;
-	map) pin=$T/sea300.preset want="^^^ pin" ;;
+	map) pin=$T/sea300.preset want="^ pin" ;;
 	laws) want=". v . pin f_n1" ;;
 	drive) want=". s . pin with springs" ;;
 	time) want="pin tau_i" ;;
@@ -562,6 +562,11 @@ for kind in bode modes power map laws drive time; do
 		grep -qF -- "$want" "$T/out" || fail "plot $kind --pin $pin: no '$want'"
 	fi
 done
+# the map's pin is a point inside the frame, in ASCII too
+if ok plot map --pin "$T/sea300.preset" --ascii --width 100 --height 40; then
+	NCHECK=$((NCHECK + 1))
+	grep -qE '^ *[0-9]* *[|+][^|]*\^[^|]*[|]' "$T/out" || fail "plot map --pin, ASCII: no pin point ^ inside the frame"
+fi
 # the pin changes nothing else: without it the legend has no pin
 ok plot bode --ascii --width 100 --height 40
 NCHECK=$((NCHECK + 1))

@@ -120,7 +120,7 @@ keys k Left
 see k "Left from sea: around to siopea" "[siopea]"
 keys k Tab
 status_is k "Tab again: the sliders" '^sliders *$'
-see_re k "Tab again: the first slider selected" '^> k_s '
+see_re k "Tab again: the first slider selected (SioPEA: k_pi, as in the diagram)" '^> k_pi '
 keys k u
 see k "u: back to sea" "[sea]"
 no_slider k "u to sea: no k_pi slider" k_pi
@@ -157,7 +157,11 @@ FN2=$(printf '%.6g' "$(report_val f_n2_hz "$T/default")")
 keys g a
 status_is g "a on k_s 50: snapped to the natural law ($KSN6)" \
 	"^k_s snapped to the adjustment law: $KSN6 *\$"
-slider_is g "a: the slider" k_s "$KSN6 Nm/rad"
+# a snapped value has more digits than six show: the slider rounds it as
+# the readout does, so that both say the same
+KSN4=$(printf '%.4g' "$KSN")
+slider_is g "a: the slider, in the readout's digits" k_s "$KSN4 Nm/rad"
+see_re g "a: the readout's k_s,n, as the slider" "k_s,n $KSN4( |\$)"
 readout_is g "a: readout" -s k_s="$KSN"
 NCHECK=$((NCHECK + 1))
 screen g

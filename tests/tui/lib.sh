@@ -339,6 +339,14 @@ function want(k) {
 	}
 	return R[k]
 }
+function sig(g,   m) {
+	m = g
+	sub(/^[-+]/, "", m)
+	sub(/[eE].*$/, "", m)
+	sub(/\./, "", m)
+	sub(/^0+/, "", m)
+	return length(m)
+}
 function bad(k, g, w) {
 	nbad++
 	printf "%s shows '%s', report gives %s\n", k, g, w
@@ -352,6 +360,8 @@ function check(k, g,   w, m, e) {
 		return
 	}
 	if (!num(g)) { bad(k, g, w); return }
+	# README: 4 significant digits, their trailing zeros shown (67.00)
+	if (g + 0 != 0 && sig(g) != 4) { bad(k, g " (not 4 significant digits)", w); return }
 	m = abs(w + 0)
 	e = m > 0 ? 10 ^ (int(log(m) / log(10) + 1000) - 1000 - 4 + 1) : 1e-300
 	if (abs(g - w) > 0.5 * e * 1.01)
@@ -456,7 +466,7 @@ case $0 in
 */lib.sh | lib.sh)
 	POLL=1
 	start_sh fake 90x3 'printf " f_n 0.4957 1.689 Hz  f_a 1.414 Hz  u 0.7769 -1.592  k_s,a 206.1  k_s,n 119.4 Nm/rad\n"
-printf " P_avg 323 W  dd 31.4 W  x10.29  tau_rms 83.94 Nm  I_peak 13.73 A  over limit\n"
+printf " P_avg 323.0 W  dd 31.40 W  x10.29  tau_rms 83.94 Nm  I_peak 13.73 A  over limit\n"
 printf "status here"
 exec sleep 60'
 	expect_fails 0 "see: text on the screen" see fake t "f_a 1.414 Hz"
@@ -468,6 +478,10 @@ exec sleep 60'
 	expect_fails 0 "readout_is: the default report" readout_is fake t
 	expect_fails 1 "readout_is: another report" readout_is fake t -s k_s=55
 	expect_fails 1 "readout_is: a report one digit off" readout_is fake t -s m_o=6.82
+	start_sh zeros 90x3 'printf "f_n 0.4957 1.689 Hz  f_a 1.414 Hz  u 0.7769 -1.592  k_s,a 206.1  k_s,n 119.4\n"
+printf "P_avg 323 W  dd 31.4 W  x10.29  tau_rms 83.94 Nm  I_peak 13.73 A  over limit\n"
+exec sleep 60'
+	expect_fails 1 "readout_is: trailing zeros left out (323 for 323.0)" readout_is zeros t
 	expect_fails 1 "readout_is: drive ok where the report has over limit" readout_is fake t \
 		-s u_max=none -s tau_m_max=none -s w_m_max=1e6
 	expect_fails 1 "readout_is: over limit shown, no limit set" readout_is fake t \
@@ -495,7 +509,7 @@ exec sleep 60'
 	expect_fails 1 "readout_is: P_pos, another direct drive" readout_is pos t -s I_i=0.5
 	METRIC=
 	start_sh cut 60x3 'printf "f_n 0.4957 1.689 Hz f_a 1.414 Hz u 0.7769 -1.592 k_s,a\n"
-printf "P_avg 323 W dd 31.4 W x10.29 tau_rms 83.94 Nm I_peak\n"
+printf "P_avg 323.0 W dd 31.40 W x10.29 tau_rms 83.94 Nm I_peak\n"
 exec sleep 60'
 	expect_fails 1 "readout_is: values missing" readout_is cut t
 	PARTIAL=1

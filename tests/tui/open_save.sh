@@ -113,10 +113,10 @@ grep -qE '^freq_hz *= *2\.5' "$PDIR/mine.preset" || fail "replaced mine.preset: 
 keys s s
 text s ../evil
 keys s Enter
-status_is s "s ../evil: refused" '^not saved'
+status_is s "s ../evil: refused, the name kept in the prompt" '^save preset as: \.\./evil_ +\(not saved'
 NCHECK=$((NCHECK + 1))
 [ ! -e "$XDG_CONFIG_HOME/vsx/evil.preset" ] || fail "s ../evil wrote $XDG_CONFIG_HOME/vsx/evil.preset"
-keys s s
+keys s C-u
 text s x
 keys s Escape
 status_is s "s x Esc: cancelled" '^cancelled'
@@ -129,7 +129,8 @@ exited s "q" 0
 start l 80x24 $U $X
 wait_for l "tau_rms"
 keys l o
-see_re l "o: lists the user's preset mine" '^ *(> )?mine +mine: saved from the vsx explorer'
+see_re l "o: lists the user's preset mine, its description the saved state" \
+	'^ *(> )?mine +mine: sopea k_s=123\.25 k_po=100 2\.48 Hz g off, saved'
 NCHECK=$((NCHECK + 1))
 select_entry l mine || { fail "o: cannot select mine"; dump; }
 keys l Enter
@@ -198,7 +199,7 @@ see d "a deep folder: the list" "Open a preset"
 NCHECK=$((NCHECK + 1))
 select_entry d deep || { fail "a deep folder: cannot select deep"; dump; }
 keys d Enter
-status_is d "a deep folder: opened" '^opened deep: deep: saved from the vsx explorer'
+status_is d "a deep folder: opened" '^opened deep: deep: sea k_s=55 2\.5 Hz, saved from the vsx explorer'
 slider_is d "a deep folder: k_s as saved" k_s "55 Nm/rad"
 keys d q
 exited d "q" 0
@@ -208,22 +209,34 @@ exited d "q" 0
 N64=$(printf '%064d' 0 | tr 0 n)
 start n 120x30 $U $X
 wait_for n "tau_rms"
+# a refused name stays in the prompt, to be mended
+start w 250x30 $U $X
+wait_for w "tau_rms"
+keys w s
+text w "$N64$N64${N64}abc"
+keys w Enter
+status_is w "s with 195 characters (past the prompt's 127): refused, counted, kept" \
+	"^save preset as: ${N64}n{63}\\.\\.\\. \\(68 more\\)_ +\\(not saved: a name of at most 64 characters please, got 195\\)"
+keys w Escape q
+exited w "q" 0
 keys n s
 text n "${N64}x"
 keys n Enter
-status_is n "s with 65 characters: refused, the limit named" \
-	'^not saved: a name of at most 64 characters please, got 65'
-keys n s
-text n "$N64$N64${N64}abc"
-keys n Enter
-status_is n "s with 195 characters (past the prompt's 127): refused, counted" \
-	'^not saved: a name of at most 64 characters please, got 195'
+status_is n "s with 65 characters: refused, the limit named, the name kept" \
+	"^save preset as: ${N64}x_ +\\(not saved: a name of at most 64"
 NCHECK=$((NCHECK + 1))
 [ -z "$(ls "$PDIR" | grep '^nnnnnnnn')" ] || fail "a name over the limit saved: $(ls "$PDIR")"
+keys n BSpace Enter
+status_is n "BSpace Enter: the 64 characters kept saved" "^saved $PDIR/$N64\\.preset"
 keys n s
-text n "$N64"
+text n "my name"
 keys n Enter
-status_is n "s with 64 characters: saved" "^saved $PDIR/$N64\.preset"
+status_is n "a blank in the name: refused, the name kept" \
+	'^save preset as: my name_ +\(not saved: a name of letters, digits, - _ \. please\)'
+keys n BSpace BSpace BSpace BSpace BSpace
+text n "_name"
+keys n Enter
+status_is n "mended: saved" "^saved $PDIR/my_name\\.preset"
 # an exact value of 130 digits: refused, not read as its first 127
 keys n = C-u
 text n "$(printf '1%0129d' 0)"

@@ -1,5 +1,5 @@
 # The pin: P keeps the state on the screen to compare with. Its curves
-# stay on every pane as "pin ..." entries of their own (dashed, a glyph
+# stay on every pane as "pin ..." entries of their own (dotted, a glyph
 # of their own, so also in ASCII and without colour), it survives a
 # topology switch (the SEA pinned, the PEA live), the readout's pin line
 # gives its metric and the live/pinned ratio (vsx report's values of
@@ -55,7 +55,7 @@ for s in a c w h; do wait_for $s tau_rms; done
 
 # --- 80x24, UTF-8: pin, switch the topology, swap, unpin, undo ----------------
 keys a P
-status_is a "P: pinned" '^pinned sea at 2.5 Hz: its curves stay, dashed'
+status_is a "P: pinned" '^pinned sea at 2.5 Hz: its curves stay, dotted'
 pin_line_is a "P: the pin line" P_avg p_avg_w -- -s k_s=50
 see a "P: the Bode pane's legend has the pin" "pin q_o/tau_i"
 keys a Tab l Tab
@@ -116,7 +116,7 @@ exited c "q" 0
 # --- 160x48 and 220x60: the whole pin line, the panes side by side ------------
 keys w P Tab l l Tab 3
 see w "160x48: the sopea live" "[sopea]"
-see_re w "160x48: the pin line with f_a" '^pin sea k_s=50 2\.5 Hz  P_avg 323 W  live/pin [0-9.e-]+  f_n 0\.4957 1\.689 Hz  f_a 1\.414 Hz'
+see_re w "160x48: the pin line with f_a" '^pin sea k_s=50 2\.5 Hz  P_avg 323\.0 W  live/pin [0-9.e-]+  f_n 0\.4957 1\.689 Hz  f_a 1\.414 Hz'
 pin_line_is w "160x48: sea pinned, sopea live" P_avg p_avg_w -- -s topology=sopea
 see w "160x48: the Power pane's pin" "pin P_avg"
 see w "160x48: the Map beside it" "k_po [Nm/rad]"
@@ -126,7 +126,13 @@ keys h P Right L
 slider_is h "220x60: Right L, k_s 100" k_s "100 Nm/rad"
 see h "220x60, ASCII: the Bode pane's pin" ". ^ . pin q_o/tau_i"
 see h "220x60, ASCII: the Power pane's pin" "pin P_avg"
-see h "220x60, ASCII: the Map pane's pin point" "^^^ pin"
+see h "220x60, ASCII: the Map pane's pin in the legend" "^ pin"
+# and on the map itself (the lower right pane), inside its frame: a
+# one-point line had no cell in ASCII
+NCHECK=$((NCHECK + 1))
+screen h
+awk 'NR > 31 && substr($0, 128) ~ /[|+][^|]*\^[^|]*[|]/ { f = 1 } END { exit !f }' "$T/screen" ||
+	{ fail "220x60, ASCII: no pin point ^ inside the Map's frame"; dump; }
 pin_line_is h "220x60: k_s 100 live, 50 pinned" P_avg p_avg_w -- -s k_s=100
 keys h 5
 see h "220x60, 5: the Laws pane's pin" "pin f_n1"

@@ -22,7 +22,7 @@ keys a 7
 see_re a "7: the tab, shown" "5 Laws 6 Drive +7 Time *$"
 see a "7: the torques, on top with the period" "torques over t [s], period T = 0.4 s"
 see a "7: the power, hatched where negative" "power (hatched: P < 0, given back)"
-see a "7: the direct drive beside P" "─o─ P   ─x─ direct drive"
+see a "7: the direct drive beside P, dashed as a reference" "─o─ P   ┄x┄ direct drive"
 unseen a "7 at 80x24: no angles plot" "angles"
 keys a Down Left
 slider_is a "Down Left: 2.48 Hz" freq_hz "2.48 Hz"
