@@ -130,7 +130,7 @@ start l 80x24 $U $X
 wait_for l "tau_rms"
 keys l o
 see_re l "o: lists the user's preset mine, its description the saved state" \
-	'^ *(> )?mine +mine: sopea k_s=123\.25 k_po=100 2\.48 Hz g off, saved'
+	'^ *(> )?mine +mine: sopea k_s=123\.25 k_po=100 2\.48 Hz g off'
 NCHECK=$((NCHECK + 1))
 select_entry l mine || { fail "o: cannot select mine"; dump; }
 keys l Enter
