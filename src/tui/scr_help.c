@@ -20,7 +20,7 @@ static const char *const lines[] = {
 	"  w                 sweep the slider (or freq_hz) to and fro; any key stops it",
 	"  t                 theme: auto dark light mono   M   mouse capture on and off",
 	"  space             pause the mode animation",
-	"  T                 guided tour (n next, p previous, T or Esc leaves)",
+	"  T                 guided tour: n next, p previous, f folds its text, T/Esc leave",
 	"  u                 undo the last change (also P x X)",
 	"  s / o             save a preset / open one from a list",
 	"  mouse             click or drag a slider bar, click a topology",

@@ -1,6 +1,6 @@
 /* The guided tour: the paper's figures in order, each a preset, a pane,
  * the slider to watch and a few sentences for a student who has read
- * nothing. n next, p previous, T or Esc leaves. */
+ * nothing. n next, p previous, f folds the text, T or Esc leaves. */
 #include <stdio.h>
 #include <string.h>
 
@@ -86,6 +86,7 @@ static const step steps[] = {
 #define NSTEPS ((int)(sizeof steps / sizeof steps[0]))
 
 static int cur = -1; /* the step shown, -1: no tour */
+static int folded;   /* f: the text folded to its title row, for the panes' room */
 
 int tour_steps(void)
 {
@@ -140,7 +141,8 @@ int tour_go(app *a, int k)
 		cur = -1;
 		return TUI_HANDLED;
 	}
-	app_status(a, "tour %d/%d: n next, p previous, T or Esc leaves", k + 1, NSTEPS);
+	app_status(a, "tour %d/%d: n next, p previous, f folds the text, T or Esc leaves", k + 1,
+		   NSTEPS);
 	return TUI_HANDLED;
 }
 
@@ -156,6 +158,10 @@ int tour_key(app *a, int ch)
 		return TUI_HANDLED;
 	case 'p':
 		return cur > 0 ? tour_go(a, cur - 1) : TUI_HANDLED;
+	case 'f':
+		folded = !folded;
+		app_status(a, folded ? "tour text folded: f shows it" : "tour text shown: f folds it");
+		return TUI_HANDLED;
 	case 'T':
 	case 27:
 		cur = -1;
@@ -204,7 +210,7 @@ static const char *skip(const char *t, int n)
 int tour_rows(const app *a)
 {
 	int width = a->cols - 2, rows = 1;
-	if (width <= 10)
+	if (width <= 10 || folded)
 		return 1;
 	for (const char *t = steps[cur].text; *t; rows++)
 		t = skip(t, wrap(t, width));
@@ -216,7 +222,8 @@ int tour_draw(const app *a, int row, int rows)
 {
 	const step *s = &steps[cur];
 	char line[512];
-	snprintf(line, sizeof line, " Tour %d/%d: %s ", cur + 1, NSTEPS, s->title);
+	snprintf(line, sizeof line, " Tour %d/%d: %s %s", cur + 1, NSTEPS, s->title,
+		 folded ? "(f shows the text) " : "");
 	blit_text(a, row, 0, a->cols, line, VSX_COL_CYAN, VSX_ATTR_REVERSE | VSX_ATTR_BOLD);
 	const char *t = s->text;
 	int width = a->cols - 2, used = 1;

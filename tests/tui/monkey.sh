@@ -37,7 +37,7 @@ awk -v seed="$SEED" -v n="$NKEYS" -v b="$BATCH" 'BEGIN {
 	# the explorer key set, from its help screen and the open list
 	ns = split("Up Down Left Right k j h l H L PPage NPage S-Left S-Right " \
 		   "Tab Enter = a g i m 1 2 3 4 5 6 7 Space T n p u s o ? F1 C-l C-u " \
-		   "P x X z t w M , . < > c " \
+		   "P x X z t w M , . < > c f " \
 		   "Escape BSpace Home End", K, " ")
 	# printable ASCII but q and Q; ; needs escaping for tmux
 	np = 0

@@ -2,8 +2,9 @@
 # its preset (the readout equals vsx report of that preset with the
 # step's extra settings), selects its slider and shows its pane; n and p
 # walk, n at the end and p at the start stay put, Esc and T leave it, T
-# starts it again at step 1; at 80x24 the text box leaves the readout in
-# view; without the shipped presets the explorer says so and runs on.
+# starts it again at step 1; f folds the text and shows it again; at
+# 80x24 the text box leaves the readout in view; without the shipped
+# presets the explorer says so and runs on.
 . tests/tui/lib.sh
 
 U=C.UTF-8
@@ -84,6 +85,20 @@ exited t "q after the tour" 0
 start s 80x24 $U $X --tour
 see s "80x24: step 1 title" "Tour 1/16: A series elastic actuator"
 readout_is s "80x24: readout under the tour's box" presets/fig2a-sea.preset
+# f folds the text to its title row: step 1's Bode pane gets its phase
+# plot back; f again shows the text; the fold holds across steps
+see s "80x24: step 1's text" "A motor (inertia I_i)"
+unseen s "80x24: step 1 with its text: no room for the phase" "phase"
+keys s f
+status_is s "f: folded" '^tour text folded: f shows it'
+unseen s "f: the text folded away" "A motor (inertia I_i)"
+see s "f: the title row says how to get it back" "Tour 1/16: A series elastic actuator (SEA) (f shows the text)"
+see s "f: the Bode pane's phase plot in the rows gained" "phase"
+readout_is s "f: the readout still there" presets/fig2a-sea.preset
+keys s n
+see s "f n: step 2, still folded" "Tour 2/16: Without gravity: a rigid-body mode (f shows the text)"
+keys s f p
+see s "f p: the text back, step 1" "A motor (inertia I_i)"
 keys s n n n
 see s "80x24: n n n: step 4" "Tour 4/16: A parallel elastic actuator"
 readout_is s "80x24: step 4 readout" presets/fig2b-pea.preset
