@@ -237,6 +237,10 @@ for k in Up Down k j Left Right h l Shift+Left H L PgUp PgDn = Enter Tab \
 done
 [ "$missing" -eq 0 ] || dump
 see_re g "?: help says how to return (at 80x24)" "[Aa]ny key returns" 1
+# the longest lines whole at 80 columns, not cut at the edge
+see_re g "?: the snap's line whole at 80x24" "f_n1 f_n2 f_a\\) *\$"
+see_re g "?: the cursor's line whole at 80x24" "< / >  to a peak or notch *\$"
+see_re g "?: the tour's line whole at 80x24" "f folds the text, T or Esc ends *\$"
 keys g x
 see_re g "x on help: back to the main screen" " 1 Bode +2 Modes"
 unseen g "x on help: help gone" "vsx explorer: keys"

@@ -129,8 +129,8 @@ exited s "q" 0
 start l 80x24 $U $X
 wait_for l "tau_rms"
 keys l o
-see_re l "o: lists the user's preset mine, its description the saved state" \
-	'^ *(> )?mine +mine: sopea k_s=123\.25 k_po=100 2\.48 Hz g off'
+see_re l "o: lists the user's preset mine, its description the saved state (2.5 Hz since the second save)" \
+	'^ *(> )?mine +mine: sopea k_s=123\.25 k_po=100 2\.5 Hz g off'
 NCHECK=$((NCHECK + 1))
 select_entry l mine || { fail "o: cannot select mine"; dump; }
 keys l Enter
