@@ -296,4 +296,46 @@ status_is m "click on pea: status" '^topology pea'
 keys m q
 exited m "q" 0
 
+# --- small things: what Up/Down selected, a value off the bar, the order ---
+start v 80x24 $U $X
+wait_for v "tau_rms"
+keys v l
+status_is v "l: k_s up" '^k_s up *$'
+keys v j
+status_is v "j after l: the status says what j did, not k_s up" '^freq_hz selected *$'
+keys v k
+status_is v "k: k_s selected" '^k_s selected *$'
+# typed values beyond the bar's ends (10 and 750): an arrow at that end
+keys v = C-u
+text v 900
+keys v Enter
+slider_is v "= 900: the value" k_s "900 Nm/rad"
+see_re v "= 900: the bar ends in >" '^ +10 \[=+>\] 750'
+keys v = C-u
+text v 5
+keys v Enter
+see_re v "= 5: the bar starts with <" '^ +10 \[<-+\] 750'
+keys v = C-u
+text v 750
+keys v Enter
+see_re v "= 750, the bar's end: no arrow" '^ +10 \[=+\|\] 750'
+# the SioPEA's sliders in the order of its diagram's springs, left to right
+keys v Tab Left Tab
+see v "siopea" "[siopea]"
+NCHECK=$((NCHECK + 1))
+screen v
+diag=$(awk 'NR <= 4 && /k_pi/ && /k_po/ {
+	line = $0; out = ""
+	while (match(line, /k_(pi|s|po)( |$)/)) {
+		out = out substr(line, RSTART, RLENGTH - (substr(line, RSTART + RLENGTH - 1, 1) == " ")) " "
+		line = substr(line, RSTART + RLENGTH)
+	}
+	print out; exit
+}' "$T/screen")
+sliders=$(awk '/^(> |  )k_(pi|s|po) / { sub(/^(> |  )/, ""); printf "%s ", $1 }' "$T/screen")
+[ -n "$diag" ] && [ "$diag" = "$sliders" ] ||
+	{ fail "siopea: the diagram's springs ($diag) and the sliders ($sliders) in another order"; dump; }
+keys v q
+exited v "q" 0
+
 finish

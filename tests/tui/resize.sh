@@ -1,7 +1,8 @@
 # Resizing the explorer's terminal: down to 60x15 (one pane, saying what
 # it hides), up to 200x60 (panes side by side), extreme sizes (no crash,
 # q still quits); a burst of 200 key presses coalesces and settles; the
-# map pane finishes and shows its map.
+# map pane finishes and shows its map; at 70x20 the note whole, the last
+# key's status after it.
 . tests/tui/lib.sh
 
 U=C.UTF-8
@@ -146,5 +147,18 @@ while [ $i -lt 6 ]; do
 done
 keys m q
 exited m "q" 0
+
+# 70x20: the note on what is hidden whole, what the last key did after it,
+# and the readout's units not cut
+start h 70x20 C.UTF-8 xterm-256color
+wait_for h "tau_rms"
+keys h Right
+status_is h "70x20, Right: the slider, the note whole, then k_s up" \
+	'^k_s = 55 Nm/rad \| small terminal: sliders and diagram hidden \| k_s up *$'
+PARTIAL=1
+readout_is h "70x20: readout, no unit or value cut" -s k_s=55
+PARTIAL=
+keys h q
+exited h "q" 0
 
 finish
