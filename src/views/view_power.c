@@ -121,13 +121,14 @@ void vsx_view_power(const vsx_view *a, vsx_grid *g)
 	if (!p2)
 		return;
 	vsx_plot_series(p2, n, c.k, c.pk, VSX_COL_CYAN, mi->label);
-	if (a->pin_p) /* over the same key: flat where the pin has no such spring */
-		vsx_view_ghost(p2, n, pc.k, pc.pk, VSX_COL_CYAN, mi->label);
 	if (!isnan(c.pdd_now)) { /* the same line as above, at the current frequency */
 		double kx[2] = { sl->lo, sl->hi }, dy[2] = { c.pdd_now, c.pdd_now };
 		vsx_plot_series(p2, 2, kx, dy, VSX_COL_DEFAULT, "direct drive");
 		vsx_plot_style(p2, VSX_LINE_DASHED);
 	}
+	if (a->pin_p) /* over the same key: flat where the pin has no such spring; after the
+			 direct drive, so that both plots give each line the same marker */
+		vsx_view_ghost(p2, n, pc.k, pc.pk, VSX_COL_CYAN, mi->label);
 	vsx_plot_vline(p2, vsx_param_get_double(a->p, sl->pi), VSX_COL_GREEN, sl->pi->name);
 	vsx_plot_render(p2, g, 0, h1);
 	vsx_plot_free(p2);

@@ -562,6 +562,12 @@ for kind in bode modes power map laws drive time; do
 		grep -qF -- "$want" "$T/out" || fail "plot $kind --pin $pin: no '$want'"
 	fi
 done
+# with a pin, the power's two plots give each line the same marker
+if ok plot power --pin fig2b-pea --ascii --width 100 --height 30; then
+	NCHECK=$((NCHECK + 1))
+	[ "$(grep -c -- "' x ' direct drive   \. ^ \. pin P_avg" "$T/out")" -eq 2 ] ||
+		fail "plot power --pin: the two legends mark the direct drive and the pin differently"
+fi
 # the map's pin is a point inside the frame, in ASCII too
 if ok plot map --pin "$T/sea300.preset" --ascii --width 100 --height 40; then
 	NCHECK=$((NCHECK + 1))
