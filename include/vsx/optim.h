@@ -7,6 +7,8 @@
 #ifndef VSX_OPTIM_H
 #define VSX_OPTIM_H
 
+#include <stdatomic.h>
+
 #include "vsx/map.h"
 #include "vsx/metric.h"
 #include "vsx/params.h"
@@ -65,6 +67,16 @@ typedef struct {
 /* The optimum over the workspace's box for base (its values of the
  * varied keys are ignored). */
 int vsx_optim_run(vsx_optim *o, const vsx_params *base, vsx_optim_result *r, vsx_err *e);
+
+/* Runs of the workspace from now on stop soon after *flag becomes
+ * non-zero (from another thread), with VSX_EINVAL "cancelled"; NULL:
+ * never. */
+void vsx_optim_cancel_on(vsx_optim *o, const atomic_int *flag);
+
+/* One optimum: a workspace for it, vsx_optim_run, the workspace freed;
+ * cancel as vsx_optim_cancel_on. */
+int vsx_optim_once(const vsx_params *base, const vsx_optim_axis *ax, int nax, vsx_metric metric,
+		   const atomic_int *cancel, vsx_optim_result *r, vsx_err *e);
 
 /* The interval of key k around r->x (the other keys held, within the
  * box) in which the metric stays at or below limit. */

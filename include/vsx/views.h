@@ -7,6 +7,7 @@
 #include "vsx/canvas.h"
 #include "vsx/map.h"
 #include "vsx/metric.h"
+#include "vsx/optim.h"
 #include "vsx/plot.h"
 #include "vsx/report.h"
 
@@ -40,7 +41,21 @@ const vsx_param_info *vsx_view_default_stiffness(const vsx_params *p);
 void vsx_view_bode(const vsx_view *v, vsx_grid *g);
 void vsx_view_modes(const vsx_view *v, vsx_grid *g);
 void vsx_view_power(const vsx_view *v, vsx_grid *g);
-void vsx_view_laws(const vsx_view *v, vsx_grid *g);
+/* The laws view: f_n1, f_n2, f_a over the stiffness, the laws where
+ * they meet f, and the optimal stiffness at the frequencies of over
+ * (opt[over->n], vsx_view_laws_optimum; NULL: note, if not NULL, in its
+ * legend entry instead). */
+void vsx_view_laws(const vsx_view *v, const vsx_axis *over, const vsx_optim_result *opt,
+		   const char *note, vsx_grid *g);
+/* The laws view's optimal curve: the stiffness over its slider's range
+ * (ax), one optimum of it per frequency of over (VSX_VIEW_LAWS_NOPT
+ * values over the freq_hz slider's range), the other keys held. */
+#define VSX_VIEW_LAWS_NOPT 35
+void vsx_view_laws_optimum_of(const vsx_param_info *stiffness, vsx_optim_axis *ax,
+			      vsx_axis *over);
+int vsx_view_laws_optimum(const vsx_params *p, const vsx_optim_axis *ax, const vsx_axis *over,
+			  vsx_metric k, const atomic_int *cancel, vsx_optim_result *out,
+			  vsx_err *e);
 /* The motor's torque over its speed through one period, with the
  * springs and for the direct drive through the same drive, against
  * the limits that are set (drive.h). */
@@ -63,8 +78,15 @@ void vsx_view_spectrum(const vsx_view *v, vsx_grid *g);
  * for a grid of cols x rows cells and the parameters to compute it for
  * (the shown point does not change the map). */
 void vsx_view_map_grid(const vsx_view *v, int cols, int rows, vsx_axis ax[2], vsx_params *base);
-/* m NULL: the status text is shown instead of the map. */
-void vsx_view_map(const vsx_view *v, const vsx_map *m, const char *status, vsx_grid *g);
+/* The optimum of the map's plane: the map's metric over its two axes'
+ * ranges, base's other values held (cancel: vsx_optim_cancel_on). */
+int vsx_view_map_optimum(const vsx_params *base, const vsx_axis ax[2], vsx_metric k,
+			 const atomic_int *cancel, vsx_optim_result *r, vsx_err *e);
+/* m NULL: the status text is shown instead of the map. opt: the
+ * optimum of its plane, marked O (its ties as well, a flat direction as
+ * a line); NULL: status, if not NULL, in its legend entry instead. */
+void vsx_view_map(const vsx_view *v, const vsx_map *m, const vsx_optim_result *opt,
+		  const char *status, vsx_grid *g);
 
 /* A curve of the pinned state: the live curve's colour, dotted
  * (VSX_LINE_DOTTED; the direct drive is dashed), labelled "pin LABEL", so that

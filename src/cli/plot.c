@@ -102,6 +102,20 @@ static int load_pin(const char *name, int moves, vsx_params *pin, vsx_report *r)
 	return CLI_OK;
 }
 
+/* the laws with the optimal stiffness over frequency */
+static int plot_laws(const vsx_view *v, vsx_grid *g)
+{
+	vsx_optim_axis ax;
+	vsx_axis over;
+	vsx_optim_result opt[VSX_VIEW_LAWS_NOPT];
+	vsx_err e;
+	vsx_view_laws_optimum_of(v->stiffness, &ax, &over);
+	if (vsx_view_laws_optimum(v->p, &ax, &over, v->metric, NULL, opt, &e))
+		return cli_error("plot: the optimal %s: %s", ax.key->name, e.msg);
+	vsx_view_laws(v, &over, opt, NULL, g);
+	return CLI_OK;
+}
+
 int cmd_plot(int argc, char **argv)
 {
 	if (argc < 1 || argv[0][0] == '-') {
@@ -132,19 +146,20 @@ int cmd_plot(int argc, char **argv)
 		help_command("plot", stdout);
 		return CLI_OK;
 	}
-	int metric = !strcmp(a.kind, "power") || !strcmp(a.kind, "map");
+	int metric = !strcmp(a.kind, "power") || !strcmp(a.kind, "map") || !strcmp(a.kind, "laws");
 	if (a.pin && !strcmp(a.kind, "spectrum"))
 		return cli_error("plot: --pin applies to bode, modes, power, map, laws, drive and time, "
 				 "not spectrum");
 	if (a.metric >= 0 && !metric)
-		return cli_error("plot: --metric applies to the power and map pictures, not %s", a.kind);
+		return cli_error("plot: --metric applies to the power, map and laws pictures, not %s",
+				 a.kind);
 	int spectrum = !strcmp(a.kind, "spectrum");
 	if (a.have_format && !spectrum)
 		return cli_error("plot: --format prints the table of the spectrum picture, not of %s",
 				 a.kind);
 	if (a.have_format && a.svg)
 		return cli_error("plot: --format prints a table, --svg a picture: one of them");
-	/* bode, modes and laws draw nothing of the motion but its frequency */
+	/* bode and modes draw nothing of the motion but its frequency */
 	int moves = metric || !strcmp(a.kind, "spectrum") || !strcmp(a.kind, "drive") ||
 		    !strcmp(a.kind, "time");
 	if (moves && (st = cli_trajectory(&a.p)))
@@ -203,11 +218,17 @@ int cmd_plot(int argc, char **argv)
 			st = cli_error("plot: %s", e.msg);
 			break;
 		}
-		vsx_view_map(&v, &m, NULL, &g);
+		vsx_optim_result opt;
+		if (vsx_view_map_optimum(&base, ax, v.metric, NULL, &opt, &e)) {
+			vsx_map_free(&m);
+			st = cli_error("plot: the optimum of the map: %s", e.msg);
+			break;
+		}
+		vsx_view_map(&v, &m, &opt, NULL, &g);
 		vsx_map_free(&m);
 		break;
 	}
-	case 4: vsx_view_laws(&v, &g); break;
+	case 4: st = plot_laws(&v, &g); break;
 	case 5: vsx_view_drive(&v, &g); break;
 	case 7: vsx_view_time(&v, &g); break;
 	default: vsx_view_spectrum(&v, &g); break;

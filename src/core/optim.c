@@ -111,8 +111,27 @@ void vsx_optim_free(vsx_optim *o)
 	free(o);
 }
 
+void vsx_optim_cancel_on(vsx_optim *o, const atomic_int *flag)
+{
+	o->cancel = flag;
+}
+
+int vsx_optim_once(const vsx_params *base, const vsx_optim_axis *ax, int nax, vsx_metric metric,
+		   const atomic_int *cancel, vsx_optim_result *r, vsx_err *e)
+{
+	vsx_optim *o = vsx_optim_alloc(base, ax, nax, metric, 0, e);
+	if (!o)
+		return VSX_EINVAL; /* e says why */
+	vsx_optim_cancel_on(o, cancel);
+	int st = vsx_optim_run(o, base, r, e);
+	vsx_optim_free(o);
+	return st;
+}
+
 double optim_eval(vsx_optim *o, const double *x)
 {
+	if (optim_cancelled(o))
+		return HUGE_VAL;
 	vsx_params *p = &o->p;
 	for (int k = 0; k < o->nax; k++)
 		vsx_param_put_double(p, o->ax[k].key, x[k]);

@@ -23,7 +23,15 @@ struct vsx_optim {
 	long evals;
 	double *grid;        /* the grid's values */
 	size_t ngrid;
+	const atomic_int *cancel; /* vsx_optim_cancel_on; NULL: none */
+	void *nl;            /* the NLopt search under way, NULL: none */
 };
+
+/* the run is to stop: every evaluation is HUGE_VAL from now on */
+static inline int optim_cancelled(const vsx_optim *o)
+{
+	return o->cancel && atomic_load(o->cancel);
+}
 
 /* the metric at x (the varied keys' values) for o->p's other keys; NAN
  * and the infinities as HUGE_VAL */

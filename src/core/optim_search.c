@@ -45,9 +45,12 @@ size_t optim_grid_size(int nax)
 
 static double objective(unsigned n, const double *x, double *grad, void *data)
 {
+	vsx_optim *o = data;
 	(void)n;
 	(void)grad;
-	return optim_eval(data, x);
+	if (optim_cancelled(o))
+		nlopt_force_stop(o->nl);
+	return optim_eval(o, x);
 }
 
 static double step_of(const vsx_optim *o, int k)
@@ -76,7 +79,9 @@ static double polish_fixed(vsx_optim *o, nlopt_algorithm alg, double *x, double 
 		nlopt_destroy(opt);
 		return NAN;
 	}
+	o->nl = opt;
 	nlopt_result rc = nlopt_optimize(opt, x, &f);
+	o->nl = NULL;
 	nlopt_destroy(opt);
 	/* rounding-limited: x is still the best point found */
 	if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED)
@@ -267,6 +272,14 @@ static double metric_scale(vsx_optim *o, const double *x)
 	return fmax(dd, s[m / 2]);
 }
 
+/* a search that ended early: cancelled, or NLopt failed */
+static int nlopt_failed(const vsx_optim *o, vsx_err *e)
+{
+	if (optim_cancelled(o))
+		return vsx_err_set(e, VSX_EINVAL, "cancelled");
+	return vsx_err_set(e, VSX_ENOMEM, "NLopt failed (out of memory or a bad argument)");
+}
+
 int vsx_optim_run(vsx_optim *o, const vsx_params *base, vsx_optim_result *r, vsx_err *e)
 {
 	int st = vsx_optim_check(base, o->ax, o->nax, e);
@@ -294,7 +307,7 @@ int vsx_optim_run(vsx_optim *o, const vsx_params *base, vsx_optim_result *r, vsx
 		grid_point(o, perm, stride, start[s], cand[s]);
 		cval[s] = polish(o, NLOPT_LN_BOBYQA, cand[s], 0.5, XTOL_ROUGH, ROUGH_EVALS);
 		if (isnan(cval[s]))
-			return vsx_err_set(e, VSX_ENOMEM, "NLopt failed (out of memory or a bad argument)");
+			return nlopt_failed(o, e);
 		int i = s;
 		for (; i > 0 && cval[s] < cval[order[i - 1]]; i--)
 			order[i] = order[i - 1];
@@ -310,7 +323,7 @@ int vsx_optim_run(vsx_optim *o, const vsx_params *base, vsx_optim_result *r, vsx
 		if (near)
 			continue;
 		if (refine(o, cand[s], &cval[s], 0))
-			return vsx_err_set(e, VSX_ENOMEM, "NLopt failed (out of memory or a bad argument)");
+			return nlopt_failed(o, e);
 		done++;
 		if (best >= 0 && fabs(cval[s] - cval[best]) <= VSX_OPTIM_TOL * fabs(cval[best]))
 			hits++;
@@ -319,6 +332,8 @@ int vsx_optim_run(vsx_optim *o, const vsx_params *base, vsx_optim_result *r, vsx
 		if (best < 0 || cval[s] < cval[best])
 			best = s;
 	}
+	if (optim_cancelled(o))
+		return nlopt_failed(o, e);
 	if (best < 0 || !(cval[best] < HUGE_VAL))
 		return vsx_err_set(e, VSX_ERANGE, "%s is not finite anywhere on the grid",
 				   vsx_metric_table[o->metric].key);
@@ -334,7 +349,7 @@ int vsx_optim_run(vsx_optim *o, const vsx_params *base, vsx_optim_result *r, vsx
 	cval[best] = cval[ns - 1];
 	optim_shape(o, r, cand, cval, ns - 1, metric_scale(o, r->x));
 	r->evals = o->evals;
-	return VSX_OK;
+	return optim_cancelled(o) ? nlopt_failed(o, e) : VSX_OK;
 }
 
 int vsx_optim_interval(vsx_optim *o, const vsx_params *base, const vsx_optim_result *r, int k,

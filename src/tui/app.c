@@ -94,6 +94,7 @@ static int animating(const app *a)
 static int frame(app *a)
 {
 	int pending = 0;
+	optimum_poll(a);
 	app_settle(a);
 	if (a->scr == &screen_main) {
 		layout_main(a, &a->lay);
@@ -193,7 +194,7 @@ int vsx_tui_main(const char *preset, int tour, const char *theme, int mouse)
 			pending = frame(&a);
 		redraw = 0;
 		/* a frame that showed a map computing needs one more */
-		int anim = animating(&a), busy = anim || a.job.running || pending;
+		int anim = animating(&a), busy = anim || a.job.running || optimum_busy(&a) || pending;
 		timeout(a.sweep.on ? SWEEP_MS : busy ? 60 : 250);
 		int ch = getch();
 		if (ch == ERR) {
@@ -215,6 +216,9 @@ int vsx_tui_main(const char *preset, int tour, const char *theme, int mouse)
 		redraw = 1;
 	}
 	mapjob_stop(&a.job);
+	optjob_stop(&a.opt_key);
+	optjob_stop(&a.opt_map);
+	optjob_stop(&a.opt_laws);
 	mouse_release(&a);
 	endwin();
 	open_free();

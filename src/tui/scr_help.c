@@ -11,6 +11,7 @@ static const char *const lines[] = {
 	"  = or Enter        type an exact value (Esc cancels)",
 	"  Tab               topology row and back; Left/Right there choose",
 	"  a                 snap the slider to the nearest law (freq_hz: f_n1 f_n2 f_a)",
+	"  O                 the stiffness sliders to the optimum of the metric (u undoes)",
 	"  g / i             gravity / input inertia on and off",
 	"  1 2 3 4 5 6 7     pane: Bode, Modes, Power, Map, Laws, Drive, Time",
 	"  m                 metric of Power, Map, readout: P_avg P_pos P_elec P_joule",

@@ -378,7 +378,7 @@ static void key_label(int ch, char *buf, size_t len)
 static int main_key(app *a, int ch)
 {
 	static int (*const chain[])(app *, int) = { sweep_stop_key, tour_key, pin_key,
-						     cursor_key, present_key, base_key };
+						     cursor_key, present_key, optimum_key, base_key };
 	for (size_t i = 0; i < sizeof chain / sizeof chain[0]; i++) {
 		int r = chain[i](a, ch);
 		if (r != TUI_IGNORED)

@@ -36,6 +36,9 @@ void app_init(app *a, const vsx_params *p)
 	a->cursor = 0.5;
 	sliders(a);
 	mapjob_init(&a->job);
+	optjob_init(&a->opt_key);
+	optjob_init(&a->opt_map);
+	optjob_init(&a->opt_laws);
 	a->stale = STALE_LIVE | STALE_PIN;
 }
 

@@ -18,6 +18,7 @@
 
 #include "vsx/canvas.h"
 #include "vsx/map.h"
+#include "vsx/optim.h"
 #include "vsx/params.h"
 #include "vsx/report.h"
 #include "vsx/slider.h"
@@ -75,6 +76,29 @@ typedef struct {
 	char err[256];
 	vsx_params p;         /* job inputs */
 } mapjob;
+
+/* what an optimum is asked for: vsx_optim_once over ax, or (over.n > 0)
+ * one per value of over (vsx_view_laws_optimum) */
+typedef struct {
+	vsx_params p;
+	vsx_optim_axis ax[VSX_OPTIM_MAX_KEYS];
+	int nax;
+	vsx_metric metric;
+	vsx_axis over;
+} optreq;
+
+/* an optimum computed off the input path (optjob.c) */
+typedef struct {
+	pthread_t thread;
+	pthread_mutex_t lock;
+	int started;          /* a thread to join */
+	atomic_int running, cancel;
+	int have;             /* req set */
+	optreq req;
+	int ready, failed;    /* under lock */
+	char err[256];
+	vsx_optim_result *r;  /* over.n (or 1) of them, valid when ready */
+} optjob;
 
 /* a place on the screen that takes a click */
 typedef struct {
@@ -139,6 +163,8 @@ struct app {
 	layout lay;           /* of the last frame */
 
 	mapjob job;
+	optjob opt_key, opt_map, opt_laws; /* O's, the Map pane's, the Laws pane's */
+	int opt_pending;      /* O waits for opt_key */
 	const char *preset_path;
 };
 
@@ -211,6 +237,23 @@ const vsx_map *mapjob_result(const mapjob *j, const vsx_params *p, const vsx_axi
 void mapjob_stop(mapjob *j);
 double mapjob_progress(const mapjob *j);
 int mapjob_failed(const mapjob *j, char *err, size_t len); /* its message into err */
+
+/* optjob.c */
+void optjob_init(optjob *j);
+/* Starts (or keeps) the request; 1 when its result is ready. An older
+ * request still running is cancelled. */
+int optjob_want(optjob *j, const optreq *q);
+/* the ready result for q, or NULL */
+const vsx_optim_result *optjob_result(const optjob *j, const optreq *q);
+int optjob_failed(const optjob *j, const optreq *q, char *err, size_t len);
+void optjob_stop(optjob *j);
+
+/* optimum.c: O, the stiffness sliders to the optimum of the metric */
+int optimum_key(app *a, int ch);
+/* before a frame: applies the optimum O asked for once it is ready */
+void optimum_poll(app *a);
+/* an optimiser job runs */
+int optimum_busy(const app *a);
 
 /* prompt.c: the one-line editor in the status row */
 enum { PROMPT_NONE, PROMPT_VALUE, PROMPT_SAVE };

@@ -29,7 +29,49 @@ static void sweep(const vsx_params *p, const vsx_slider *sl, int n, double *k, d
 	}
 }
 
-void vsx_view_laws(const vsx_view *a, vsx_grid *g)
+/* the optimal stiffness over frequency: a line through the unique
+ * optima, broken where it jumps to another valley (by more than JUMP of
+ * the range from one frequency to the next); dots where the optimum is
+ * not unique (ties, flat) */
+#define JUMP 0.1
+static void optimal_curve(const vsx_view *a, vsx_plot *p, const vsx_slider *sl,
+			  const vsx_axis *over, const vsx_optim_result *opt, const char *note)
+{
+	enum { MAXN = 512 };
+	static double k[2 * MAXN], f[2 * MAXN], kn[MAXN], fn[MAXN];
+	char label[96], label2[96];
+	const char *key = sl->pi->name;
+	snprintf(label, sizeof label, "optimal %s (%s)", key, vsx_metric_table[a->metric].label);
+	if (!opt) {
+		if (note)
+			vsx_plot_key(p, "-", VSX_COL_BLUE, note);
+		return;
+	}
+	int n = over->n < MAXN ? over->n : MAXN, m = 0, nn = 0;
+	double last = NAN;
+	for (int i = 0; i < n; i++) {
+		double fi = vsx_axis_value(over, i), x = opt[i].x[0];
+		if (opt[i].flat || opt[i].nties) {
+			kn[nn] = x;
+			fn[nn++] = fi;
+			x = NAN;
+		} else if (fabs(x - last) > JUMP * (sl->hi - sl->lo)) {
+			k[m] = f[m] = NAN; /* a break */
+			m++;
+		}
+		k[m] = x;
+		f[m++] = fi;
+		last = x;
+	}
+	vsx_plot_series(p, m, k, f, VSX_COL_BLUE, label);
+	if (nn) {
+		snprintf(label2, sizeof label2, "%s not unique", key);
+		vsx_plot_series(p, nn, kn, fn, VSX_COL_BLUE, label2);
+	}
+}
+
+void vsx_view_laws(const vsx_view *a, const vsx_axis *over, const vsx_optim_result *opt,
+		   const char *note, vsx_grid *g)
 {
 	static double k[NPTS], f1[NPTS], f2[NPTS], fa[NPTS], g1[NPTS], g2[NPTS], ga[NPTS];
 	vsx_slider sl_;
@@ -61,6 +103,7 @@ void vsx_view_laws(const vsx_view *a, vsx_grid *g)
 		if (!isnan(ga[0]))
 			vsx_view_ghost(p, n, k, ga, VSX_COL_MAGENTA, "f_a");
 	}
+	optimal_curve(a, p, sl, over, opt, note);
 	vsx_plot_hline(p, a->p->freq_hz, VSX_COL_GREEN, "f");
 	vsx_plot_vline(p, vsx_param_get_double(a->p, sl->pi), VSX_COL_DEFAULT, sl->pi->name);
 	double c[3];

@@ -56,6 +56,39 @@ static void laws_overlay(const vsx_view *a, vsx_plot *pl, const vsx_axis ax[2], 
 		vsx_plot_series(pl, N, xs[k], ys[k], colors[k], names[k]);
 }
 
+/* the optimum of the plane: O at it and at each point as low (ties), a
+ * line along a flat direction; its legend entry says which */
+static void optimum(vsx_plot *pl, const vsx_optim_result *r, const vsx_axis ax[2],
+		    const char *note)
+{
+	char label[96];
+	const char *glyph = "O";
+	int col = VSX_COL_YELLOW;
+	if (!r) {
+		if (note)
+			vsx_plot_key(pl, glyph, col, note);
+		return;
+	}
+	for (int k = 0; k < 2; k++) {
+		if (!(r->flat & (1u << k)))
+			continue;
+		double xs[2] = { r->x[0], r->x[0] }, ys[2] = { r->x[1], r->x[1] };
+		double *along = k ? ys : xs;
+		along[0] = r->flat_lo[k];
+		along[1] = r->flat_hi[k];
+		snprintf(label, sizeof label, "optimum flat in %s", ax[k].key->name);
+		vsx_plot_series(pl, 2, xs, ys, col, label);
+	}
+	vsx_plot_mark(pl, r->x[0], r->x[1], glyph, col);
+	for (int t = 0; t < r->nties && t < VSX_OPTIM_MAX_TIES; t++)
+		vsx_plot_mark(pl, r->tie[t][0], r->tie[t][1], glyph, col);
+	if (r->nties)
+		snprintf(label, sizeof label, "optimum, not unique: %d more as low", r->nties);
+	else
+		snprintf(label, sizeof label, "optimum");
+	vsx_plot_key(pl, glyph, col, label);
+}
+
 void vsx_view_map_grid(const vsx_view *a, int cols, int rows, vsx_axis ax[2], vsx_params *base)
 {
 	const char *xk, *yk;
@@ -132,7 +165,8 @@ static void shade_bar(vsx_grid *g, int row, int mode, const char *unit, double z
 	}
 }
 
-void vsx_view_map(const vsx_view *a, const vsx_map *m, const char *status, vsx_grid *g)
+void vsx_view_map(const vsx_view *a, const vsx_map *m, const vsx_optim_result *opt,
+		  const char *status, vsx_grid *g)
 {
 	char title[128];
 	if (g->cols < 14 || g->rows < 10) {
@@ -188,11 +222,12 @@ void vsx_view_map(const vsx_view *a, const vsx_map *m, const char *status, vsx_g
 		}
 	laws_overlay(a, pl, ax, 1);
 	double cx = vsx_param_get_double(a->p, xi), cy = vsx_param_get_double(a->p, yi);
-	vsx_plot_mark(pl, cx, cy, now, VSX_COL_GREEN);
 	if (a->pin_p && a->pin_p->topology == a->p->topology) { /* its point on the same axes */
 		double px = vsx_param_get_double(a->pin_p, xi), py = vsx_param_get_double(a->pin_p, yi);
 		vsx_plot_series(pl, 1, &px, &py, VSX_COL_MAGENTA, "pin");
 	}
+	optimum(pl, opt, ax, status);
+	vsx_plot_mark(pl, cx, cy, now, VSX_COL_GREEN); /* over the optimum */
 	vsx_view_cursor(a, pl);
 	int off = cx < xi->lo || cx > xi->hi || cy < yi->lo || cy > yi->hi;
 	char k0[64];

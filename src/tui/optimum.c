@@ -1,0 +1,131 @@
+/* O: the stiffness sliders of the topology to the global optimum of the
+ * metric m chose, within their bars' ranges (vsx/optim.h), computed on
+ * a worker (optjob.c) and applied through app_commit, so u undoes it;
+ * the status line says what was optimised, the value, and where the
+ * optimum is not one point (ties, a flat direction) or at an end. */
+#include <stdio.h>
+#include <string.h>
+
+#include "tui.h"
+
+static void request(const app *a, optreq *q)
+{
+	memset(q, 0, sizeof *q);
+	q->p = a->s.p;
+	q->metric = a->metric;
+	for (int i = 0; i < a->nsliders && q->nax < VSX_OPTIM_MAX_KEYS; i++) {
+		const vsx_slider *s = &a->sliders[i];
+		if (s->pi->name[0] == 'k')
+			q->ax[q->nax++] = (vsx_optim_axis){ s->pi, s->lo, s->hi };
+	}
+}
+
+/* "k_s k_pi 10..750" (the ranges alike) or "k_s 10..750, k_pi 0..100" */
+static size_t over(const optreq *q, char *buf, size_t len)
+{
+	size_t n = 0;
+	int alike = 1;
+	for (int k = 1; k < q->nax; k++)
+		alike &= q->ax[k].lo == q->ax[0].lo && q->ax[k].hi == q->ax[0].hi;
+	for (int k = 0; k < q->nax && n < len; k++) {
+		n += (size_t)snprintf(buf + n, len - n, "%s%s", k ? (alike ? " " : ", ") : "",
+				      q->ax[k].key->name);
+		if ((!alike || k == q->nax - 1) && n < len)
+			n += (size_t)snprintf(buf + n, len - n, " %.6g..%.6g", q->ax[k].lo,
+					      q->ax[k].hi);
+	}
+	return n < len ? n : len - 1;
+}
+
+/* the notes vsx optimize gives on stderr, short */
+static size_t notes(const optreq *q, const vsx_optim_result *r, char *buf, size_t len)
+{
+	size_t n = 0;
+	for (int k = 0; k < q->nax && n < len; k++)
+		if (r->flat & (1u << k))
+			n += (size_t)snprintf(buf + n, len - n,
+					      "; %s not determined: as low from %.6g to %.6g",
+					      q->ax[k].key->name, r->flat_lo[k], r->flat_hi[k]);
+	if (r->nties && n < len)
+		n += (size_t)snprintf(buf + n, len - n, "; not unique: %d more point%s as low",
+				      r->nties, r->nties > 1 ? "s" : "");
+	for (int k = 0; k < q->nax && n < len; k++)
+		if (r->at_bound & (1u << k))
+			n += (size_t)snprintf(buf + n, len - n, "; %s at an end of its bar",
+					      q->ax[k].key->name);
+	return n < len ? n : len - 1;
+}
+
+static void apply(app *a, const optreq *q, const vsx_optim_result *r)
+{
+	vsx_params next = a->s.p;
+	vsx_err e;
+	char msg[1024];
+	for (int k = 0; k < q->nax; k++)
+		if (vsx_param_set_double(&next, q->ax[k].key, r->x[k], &e)) {
+			app_status(a, "optimum not applied: %s", e.msg);
+			return;
+		}
+	int same = app_commit_params(a, &next, COMMIT_UNDO);
+	const vsx_metric_info *mi = &vsx_metric_table[q->metric];
+	size_t n = (size_t)snprintf(msg, sizeof msg, "%soptimum of %s over ", same ? "at the " : "",
+				    mi->label);
+	n += over(q, msg + n, sizeof msg - n);
+	n += (size_t)snprintf(msg + n, sizeof msg - n, ":");
+	for (int k = 0; k < q->nax && n < sizeof msg; k++)
+		n += (size_t)snprintf(msg + n, sizeof msg - n, " %s %.6g%s", q->ax[k].key->name,
+				      r->x[k], k + 1 < q->nax ? "," : "");
+	if (n < sizeof msg)
+		n += (size_t)snprintf(msg + n, sizeof msg - n, " %s, %s %.6g %s", q->ax[0].key->unit,
+				      mi->label, r->value, mi->unit);
+	if (n < sizeof msg)
+		notes(q, r, msg + n, sizeof msg - n);
+	app_status(a, "%s", msg);
+}
+
+void optimum_poll(app *a)
+{
+	if (!a->opt_pending || a->opt_key.running)
+		return;
+	optreq q = a->opt_key.req;
+	char err[256];
+	const vsx_optim_result *r = optjob_result(&a->opt_key, &q);
+	if (!r && !optjob_failed(&a->opt_key, &q, err, sizeof err))
+		return;
+	a->opt_pending = 0;
+	if (!r)
+		app_status(a, "no optimum: %s", err);
+	else if (!vsx_params_equal(&q.p, &a->s.p) || q.metric != a->metric)
+		app_status(a, "optimum not applied: the state changed while it was computed; O again");
+	else
+		apply(a, &q, r);
+}
+
+int optimum_busy(const app *a)
+{
+	return a->opt_key.running || a->opt_map.running || a->opt_laws.running;
+}
+
+int optimum_key(app *a, int ch)
+{
+	if (ch != 'O')
+		return TUI_IGNORED;
+	optreq q;
+	request(a, &q);
+	char what[160];
+	over(&q, what, sizeof what);
+	if (!q.nax) {
+		app_status(a, "no stiffness slider to optimise");
+		return TUI_HANDLED;
+	}
+	if (!app_derive(a)->ok) {
+		app_status(a, "no optimum for these parameters: %s", a->live.err);
+		return TUI_HANDLED;
+	}
+	a->opt_pending = 1;
+	if (optjob_want(&a->opt_key, &q)) /* computed already */
+		optimum_poll(a);
+	else
+		app_status(a, "optimising %s over %s ...", vsx_metric_table[q.metric].label, what);
+	return TUI_HANDLED;
+}
