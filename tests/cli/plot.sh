@@ -201,7 +201,7 @@ is "plot drive, tau_m_max only" "$(legend)" " 'o. with springs 'x. direct drive 
 ok plot drive -s w_m_max=1e6 -s u_max=none --ascii --width 100 --height 30
 is "plot drive, w_m_max 1e6: off the frame" "$(legend)" \
 	" 'o. with springs 'x. direct drive '^. tau_m_max, w_m_max (w_m_max off the frame)"
-err 2 "--metric applies to the power and map pictures, not drive" plot drive --metric p_elec_w
+err 2 "--metric applies to the power, map and laws pictures, not drive" plot drive --metric p_elec_w
 
 # --- --metric: the power and map pictures of another figure -----------------
 ok plot power --width 80 --height 30 && cp "$T/out" "$T/p_avg"
@@ -242,7 +242,7 @@ err 2 "--metric must be one of p_avg_w, p_peak_w, p_pos_w, p_elec_w" plot power 
 err 2 "did you mean 'p_elec_w'" plot map --metric p_elek_w
 err 2 "got 'p_dd_w'" plot power --metric p_dd_w
 err 2 "--metric needs a value" plot power --metric
-err 2 "--metric applies to the power and map pictures, not bode" plot bode --metric p_elec_w
+err 2 "--metric applies to the power, map and laws pictures, not bode" plot bode --metric p_elec_w
 
 # --- the pictures' fixes (issue: pictures that mislead) ---------------------
 # cols TEXT-FILE: python prints facts about a picture's text by columns
@@ -371,6 +371,89 @@ grep -q 'fill="#440154"' "$T/m.svg" && grep -q 'fill="#fde725"' "$T/m.svg" ||
 NCHECK=$((NCHECK + 1))
 grep -q 'fill="#f0f0f0"' "$T/mg.svg" && grep -q 'fill="#303030"' "$T/mg.svg" &&
 	! grep -q 'fill="#440154"' "$T/mg.svg" || fail "plot map --svg --no-color: not greys"
+
+# --- the optimum: the map's mark, the laws' optimal curve --------------------
+# The map marks the optimum of its plane O: vsx optimize over the map's two
+# axes (the sliders' ranges: freq_hz 0.1..3.5 Hz, k_s, k_po, k_pi 10..750),
+# the other keys held; read back from the SVG through the tick labels,
+# which stand on whole cells, so to half a cell (a mark's place is the
+# point's braille dot, within half a cell too).
+optmark() { # DESC OPTIMIZE_ARGS -- PLOT_ARGS
+	om_desc=$1
+	shift
+	om_opt=
+	while [ "$1" != -- ]; do
+		om_opt="$om_opt $1"
+		shift
+	done
+	shift
+	# shellcheck disable=SC2086
+	"$VSX" optimize $om_opt >"$T/om.tsv" 2>/dev/null
+	ok plot map "$@" --svg "$T/om.svg" --width 100 --height 30 || return
+	$SVGREAD marks "$T/om.svg" 0 O 0 0 >"$T/om.pts"
+	NCHECK=$((NCHECK + 1))
+	res=$(awk -F '\t' 'NR == FNR { v[++n] = $2; next }
+	{
+		split($0, m, " ")
+		marks++
+		ex = m[1] - v[1]; ey = m[2] - v[2]
+		if ((ex < 0 ? -ex : ex) <= m[3] / 2 && (ey < 0 ? -ey : ey) <= m[4] / 2)
+			hit++
+		else
+			other = other sprintf(" (%g, %g)", m[1], m[2])
+	}
+	END {
+		if (n < 2) print "vsx optimize gave no point"
+		else if (!hit) printf "no O at (%g, %g), marks at%s\n", v[1], v[2], other
+	}' "$T/om.tsv" "$T/om.pts")
+	[ -z "$res" ] || fail "plot map $om_desc: $res"
+	NCHECK=$((NCHECK + 1))
+	grep -q '>optimum' "$T/om.svg" || fail "plot map $om_desc: no optimum in the legend"
+}
+optmark "(sea)" --vary freq_hz:0.1:3.5 --vary k_s:10:750 --
+optmark "(sopea, P_elec)" -s topology=sopea --vary k_s:10:750 --vary k_po:10:750 \
+	--metric p_elec_w -- -s topology=sopea --metric p_elec_w
+optmark "(siopea, the slice at k_po 300)" -s topology=siopea -s k_po=300 --vary k_s:10:750 \
+	--vary k_pi:10:750 -- -s topology=siopea -s k_po=300
+# ties: each point as low is marked, the legend says so (the SoPEA
+# without gravity: a valley through the plane)
+ok plot map -s topology=sopea -s gravity=off --ascii --width 100 --height 30
+NCHECK=$((NCHECK + 1))
+grep -qE 'O optimum, not unique: [0-9]+ more as low' "$T/out" ||
+	fail "plot map, sopea without gravity: the legend does not say the optimum is not unique"
+# The laws picture's optimal curve: vsx optimize --over the freq_hz
+# slider's range at 35 values, the stiffness over its slider's range; its
+# line's points (blue, #2058b0) to half a cell of the 100 x 30 picture
+# (the scale's: 740 Nm/rad over 90 columns), at those frequencies (3.5 Hz
+# may be the frame's top, where svgread.py leaves points out as clipped)
+optcurve() { # DESC KEY ARGS...
+	oc_desc=$1
+	oc_key=$2
+	shift 2
+	"$VSX" optimize "$@" --vary "$oc_key:10:750" --over freq_hz:0.1:3.5:35 >"$T/oc.tsv" 2>/dev/null
+	ok plot laws "$@" --key "$oc_key" --svg "$T/oc.svg" --width 100 --height 30 || return
+	$SVGREAD curve "$T/oc.svg" 0 "#2058b0" 0 0 >"$T/oc.pts"
+	NCHECK=$((NCHECK + 1))
+	res=$(awk -F '\t' 'NR == FNR { if (FNR > 1) { f[++n] = $1; k[n] = $2 }; next }
+	function abs(x) { return x < 0 ? -x : x }
+	{
+		split($0, p, " ")
+		np++
+		best = 0
+		for (i = 1; i <= n; i++) if (abs(p[2] - f[i]) < 0.01) best = i
+		if (!best) { printf "a point at %g Hz, not one of the 35 frequencies\n", p[2]; exit }
+		seen[best] = 1
+		if (abs(p[1] - k[best]) > 740 / 90 / 2) { printf "at %g Hz %g, vsx optimize %g\n", f[best], p[1], k[best]; exit }
+	}
+	END { for (i = 1; i < n; i++) if (!(i in seen)) { printf "no point at %g Hz\n", f[i]; exit } }
+	' "$T/oc.tsv" "$T/oc.pts")
+	[ -z "$res" ] || fail "plot laws $oc_desc: the optimal $oc_key: $res"
+	NCHECK=$((NCHECK + 1))
+	grep -q ">optimal $oc_key (" "$T/oc.svg" || fail "plot laws $oc_desc: no optimal $oc_key in the legend"
+}
+optcurve "(sea)" k_s
+optcurve "(pea, P_joule)" k_p -s topology=pea --metric p_joule_w
+optcurve "(sipea, k_pi)" k_pi -s topology=sipea
 
 # Spectrum: the table (--format tsv, csv) against the closed form of a sine
 # without gravity: q_o = A sin wt, tau_o = I_o q_o'', the spring

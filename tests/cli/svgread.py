@@ -7,6 +7,10 @@ PNG files (what rsvg-convert made of an SVG), without third-party modules.
                                                (0: the first frame), the
                                                points inside the area only
   svgread.py pieces SVG PLOT STROKE            "x0 y0 x1 y1" (px) per piece
+  svgread.py marks SVG PLOT GLYPH XLOG YLOG    "x y dx dy" per mark GLYPH
+                                               (a text drawn at a point)
+                                               in plot PLOT: its place and
+                                               a cell's size, in data units
   svgread.py stats SVG                         counts of what is drawn
   svgread.py png PNG [X Y]...                  width height, then r g b
                                                at each pixel X Y
@@ -118,6 +122,9 @@ def main():
         for s in sorted(strokes):
             print("lines", s, strokes[s])
         return
+    if cmd == "marks":
+        marks(root, int(args[1]), args[2], args[3] == "1", args[4] == "1")
+        return
     rect, els = plot_lines(root, int(args[1]), args[2])
     if cmd == "pieces":
         for e in els:
@@ -134,6 +141,20 @@ def main():
         for x, y in (p for pc in pieces(e) for p in pc):
             if abs(y - top) > 1e-3 and abs(y - bottom) > 1e-3:
                 print("%.10g %.10g" % (fx(x), fy(y)))
+
+
+def marks(root, index, glyph, xlog, ylog):
+    rect = frames(root)[index]
+    x0, y0, x1, y1 = rect
+    xs, ys = axes(root, rect)
+    fx, fy = mapping(xs, xlog), mapping(ys, ylog)
+    for t in root.iter(NS + "text"):
+        if (t.text or "") != glyph or t.get("text-anchor") != "middle":
+            continue
+        x, y = float(t.get("x")), float(t.get("y")) - CH / 4
+        if x0 <= x <= x1 and y0 <= y <= y1:
+            print("%.10g %.10g %.10g %.10g" % (fx(x), fy(y), abs(fx(x + CW) - fx(x)),
+                                               abs(fy(y + CH) - fy(y))))
 
 
 def png(path, where):
