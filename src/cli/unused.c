@@ -26,7 +26,8 @@ static const struct {
 	{ "plot", "power", DRIVE, "its metric is not one of the drive" },
 	{ "plot", "map", DAMP, "the power is computed without damping" },
 	{ "plot", "map", DRIVE, "its metric is not one of the drive" },
-	{ "plot", "laws", TRAJ | DAMP | DRIVE, "the laws are of the undamped model" },
+	{ "plot", "laws", DAMP, "the laws and the optimum are of the undamped model" },
+	{ "plot", "laws", DRIVE, "its metric is not one of the drive" },
 	{ "plot", "spectrum", DAMP, "the inverse dynamics have no damping" },
 	{ "plot", "spectrum", DRIVE, "the spectra are of q_o, tau_o and tau_i" },
 };

@@ -467,6 +467,8 @@ unused "-s d_p=1 has no effect on vsx plot power (the power is computed without 
 unused "-s freq_hz=1 has no effect on vsx plot modes (the modes are of the undamped model)" "-s freq_hz=1" plot modes
 unused "-s amp_deg=20 has no effect on vsx plot bode (of the trajectory only its frequency is drawn)" \
 	"-s amp_deg=20" plot bode
+unused "-s d_s=2 has no effect on vsx plot laws (the laws and the optimum are of the undamped model)" \
+	"-s d_s=2" plot laws
 unused "-s k_s=5 has no effect: --x varies k_s" "-s k_s=5" map --x k_s:10:20:2
 unused "-s freq_hz=1 has no effect: --y varies freq_hz" "-s freq_hz=1" map --x k_s:10:20:2 --y freq_hz:1:2:2
 unused "-s periods=3 has no effect: the orbit is periodic, no output depends on periods" "-s periods=3" report

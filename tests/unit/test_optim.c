@@ -280,6 +280,27 @@ static void test_errors(void **state)
 	assert_non_null(strstr(e.msg, "both varied and swept"));
 }
 
+/* vsx_optim_once is a run on a workspace of its own (the SEA's Joule
+ * optimum 1/c* as above); a raised cancel flag stops a run with
+ * "cancelled"; no keys, no run */
+static void test_once_cancel(void **state)
+{
+	(void)state;
+	vsx_params p = joule_sea();
+	double aa, ab, bb;
+	sea_means(&p, &aa, &ab, &bb);
+	vsx_optim_axis ax[2] = { axis("k_s", 10, 750), axis("freq_hz", 0.5, 3) };
+	vsx_optim_result r;
+	vsx_err e;
+	atomic_int flag = 0;
+	assert_int_equal(vsx_optim_once(&p, ax, 1, VSX_MET_P_JOULE, &flag, &r, &e), VSX_OK);
+	close_rel(r.x[0], -bb / ab, 1e-8, "vsx_optim_once: SEA Joule optimum k_s = 1/c*");
+	flag = 1;
+	assert_int_equal(vsx_optim_once(&p, ax, 2, VSX_MET_P_AVG, &flag, &r, &e), VSX_EINVAL);
+	assert_string_equal(e.msg, "cancelled");
+	assert_int_not_equal(vsx_optim_once(&p, ax, 0, VSX_MET_P_AVG, NULL, &r, &e), VSX_OK);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -290,6 +311,7 @@ int main(void)
 		cmocka_unit_test(test_flat),
 		cmocka_unit_test(test_brute_force),
 		cmocka_unit_test(test_errors),
+		cmocka_unit_test(test_once_cancel),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
