@@ -90,15 +90,14 @@ static int animating(const app *a)
 }
 
 /* a frame: what is stale recomputed, the layout, the maps it needs
- * started; 1 when a map still computes */
+ * started; 1 when a map or an optimum still computes */
 static int frame(app *a)
 {
-	int pending = 0;
-	optimum_poll(a);
+	int pending = optimum_poll(a);
 	app_settle(a);
 	if (a->scr == &screen_main) {
 		layout_main(a, &a->lay);
-		pending = panes_prepare(a, &a->lay);
+		pending |= panes_prepare(a, &a->lay);
 	} else {
 		a->lay.npanes = 0;
 	}

@@ -18,6 +18,9 @@ static void request(const app *a, optreq *q)
 		if (s->pi->name[0] == 'k')
 			q->ax[q->nax++] = (vsx_optim_axis){ s->pi, s->lo, s->hi };
 	}
+	/* the same for every value of the keys it varies */
+	for (int k = 0; k < q->nax; k++)
+		vsx_param_put_double(&q->p, q->ax[k].key, q->ax[k].lo);
 }
 
 /* "k_s k_pi 10..750" (the ranges alike) or "k_s 10..750, k_pi 0..100" */
@@ -37,22 +40,32 @@ static size_t over(const optreq *q, char *buf, size_t len)
 	return n < len ? n : len - 1;
 }
 
-/* the notes vsx optimize gives on stderr, short */
-static size_t notes(const optreq *q, const vsx_optim_result *r, char *buf, size_t len)
+/* what vsx optimize notes on stderr, short: before the point where it
+ * is not the only one (so that a narrow status line still says so),
+ * after it the keys at an end of their bars */
+static size_t not_unique(const optreq *q, const vsx_optim_result *r, char *buf, size_t len)
 {
 	size_t n = 0;
+	if (r->nties)
+		n += (size_t)snprintf(buf, len, " (not unique: %d more point%s as low)", r->nties,
+				      r->nties > 1 ? "s" : "");
 	for (int k = 0; k < q->nax && n < len; k++)
 		if (r->flat & (1u << k))
-			n += (size_t)snprintf(buf + n, len - n,
-					      "; %s not determined: as low from %.6g to %.6g",
+			n += (size_t)snprintf(buf + n, len - n, " (%s not determined: as low from %.6g to %.6g)",
 					      q->ax[k].key->name, r->flat_lo[k], r->flat_hi[k]);
-	if (r->nties && n < len)
-		n += (size_t)snprintf(buf + n, len - n, "; not unique: %d more point%s as low",
-				      r->nties, r->nties > 1 ? "s" : "");
+	return n < len ? n : len - 1;
+}
+
+static size_t at_ends(const optreq *q, const vsx_optim_result *r, char *buf, size_t len)
+{
+	size_t n = 0;
+	int m = 0;
 	for (int k = 0; k < q->nax && n < len; k++)
 		if (r->at_bound & (1u << k))
-			n += (size_t)snprintf(buf + n, len - n, "; %s at an end of its bar",
+			n += (size_t)snprintf(buf + n, len - n, "%s%s", m++ ? ", " : "; ",
 					      q->ax[k].key->name);
+	if (m && n < len)
+		n += (size_t)snprintf(buf + n, len - n, " at an end of %s", m > 1 ? "their bars" : "its bar");
 	return n < len ? n : len - 1;
 }
 
@@ -71,6 +84,7 @@ static void apply(app *a, const optreq *q, const vsx_optim_result *r)
 	size_t n = (size_t)snprintf(msg, sizeof msg, "%soptimum of %s over ", same ? "at the " : "",
 				    mi->label);
 	n += over(q, msg + n, sizeof msg - n);
+	n += not_unique(q, r, msg + n, sizeof msg - n);
 	n += (size_t)snprintf(msg + n, sizeof msg - n, ":");
 	for (int k = 0; k < q->nax && n < sizeof msg; k++)
 		n += (size_t)snprintf(msg + n, sizeof msg - n, " %s %.6g%s", q->ax[k].key->name,
@@ -79,26 +93,30 @@ static void apply(app *a, const optreq *q, const vsx_optim_result *r)
 		n += (size_t)snprintf(msg + n, sizeof msg - n, " %s, %s %.6g %s", q->ax[0].key->unit,
 				      mi->label, r->value, mi->unit);
 	if (n < sizeof msg)
-		notes(q, r, msg + n, sizeof msg - n);
+		at_ends(q, r, msg + n, sizeof msg - n);
 	app_status(a, "%s", msg);
 }
 
-void optimum_poll(app *a)
+int optimum_poll(app *a)
 {
-	if (!a->opt_pending || a->opt_key.running)
-		return;
-	optreq q = a->opt_key.req;
+	if (!a->opt_pending)
+		return 0;
+	if (a->opt_key.running)
+		return 1;
+	optreq q = a->opt_key.req, now;
 	char err[256];
 	const vsx_optim_result *r = optjob_result(&a->opt_key, &q);
 	if (!r && !optjob_failed(&a->opt_key, &q, err, sizeof err))
-		return;
+		return 1;
 	a->opt_pending = 0;
+	request(a, &now); /* what O would ask for now */
 	if (!r)
 		app_status(a, "no optimum: %s", err);
-	else if (!vsx_params_equal(&q.p, &a->s.p) || q.metric != a->metric)
+	else if (!vsx_params_equal(&q.p, &now.p) || q.metric != now.metric)
 		app_status(a, "optimum not applied: the state changed while it was computed; O again");
 	else
 		apply(a, &q, r);
+	return 0;
 }
 
 int optimum_busy(const app *a)

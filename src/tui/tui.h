@@ -250,8 +250,9 @@ void optjob_stop(optjob *j);
 
 /* optimum.c: O, the stiffness sliders to the optimum of the metric */
 int optimum_key(app *a, int ch);
-/* before a frame: applies the optimum O asked for once it is ready */
-void optimum_poll(app *a);
+/* before a frame: applies the optimum O asked for once it is ready; 1
+ * while it computes (the loop draws again) */
+int optimum_poll(app *a);
 /* an optimiser job runs */
 int optimum_busy(const app *a);
 

@@ -76,6 +76,25 @@ status_is a "O again: there already" '^at the optimum of P_avg over k_s 10\.\.75
 keys a u
 slider_is a "u: k_s back" k_s "50 Nm/rad"
 status_is a "u: one change undone (O again pushed nothing)" '^undone \(0 more\)'
+# without gravity both laws cancel the power: two optima, the narrow
+# status line says so before the point
+keys a g O
+status_is a "g O: the sea's two optima" '^optimum of P_avg over k_s 10\.\.750 \(not unique: 1 more point as low\): k_s [0-9.]+'
+opt -s gravity=off --vary k_s:10:750
+slider_near a "g O, the sea without gravity" k_s
+NCHECK=$((NCHECK + 1))
+[ "$(grep -c 'the optimum is not unique' "$T/opt.err")" = 1 ] || fail "vsx optimize: not one other point as low"
+keys a u u
+slider_is a "u u: k_s back" k_s "50 Nm/rad"
+# a change while it computes (the two keys in one write: handled before
+# the result can be): the result is for another state, not applied
+keys a Down
+text a "Ol"
+status_is a "O then freq_hz up: not applied" '^optimum not applied: the state changed while it was computed; O again$'
+slider_is a "not applied: k_s as it was" k_s "50 Nm/rad"
+slider_is a "not applied: freq_hz up" freq_hz "2.52 Hz"
+keys a u Up
+slider_is a "u: freq_hz back" freq_hz "2.5 Hz"
 keys a '?'
 see a "?: the help has O" "O                 the stiffness sliders to the optimum of the metric"
 keys a q
@@ -106,13 +125,13 @@ status_value w "O, the siopea" P_avg p_avg_w
 for k in k_s k_pi k_po; do
 	NCHECK=$((NCHECK + 1))
 	if grep -q "$k = [0-9.e+-]* is an end" "$T/opt.err"; then
-		has "; $k at an end of its bar" || { fail "siopea: the status does not say $k is at an end"; dump; }
+		has_re "[;,] $k(, k_[a-z]+)* at an end of (its|their) bars?" || { fail "siopea: the status does not say $k is at an end"; dump; }
 	else
-		lacks "; $k at an end" || { fail "siopea: the status says $k is at an end, vsx optimize does not"; dump; }
+		! has_re "[;,] $k(, k_[a-z]+)* at an end" || { fail "siopea: the status says $k is at an end, vsx optimize does not"; dump; }
 	fi
 done
 keys w g O
-status_is w "g O: not unique" '^optimum of P_avg over k_s k_pi k_po 10\.\.750: .*; not unique: [0-9]+ more points? as low'
+status_is w "g O: not unique" '^optimum of P_avg over k_s k_pi k_po 10\.\.750 \(not unique: [0-9]+ more points? as low\): k_s '
 opt -s topology=siopea -s gravity=off --vary k_s:10:750 --vary k_pi:10:750 --vary k_po:10:750
 NCHECK=$((NCHECK + 1))
 grep -q "the optimum is not unique" "$T/opt.err" || fail "vsx optimize does not find the ties the status line shows"
@@ -129,7 +148,7 @@ exited w "q" 0
 
 # --- 160x48, LANG=C: a flat direction (the SiPEA without gravity) -------------
 keys f Tab l l l Tab g O
-status_is f "O: k_pi not determined" '^optimum of P_avg over k_s k_pi 10\.\.750: .*; k_pi not determined: as low from 10 to 750'
+status_is f "O: k_pi not determined" '^optimum of P_avg over k_s k_pi 10\.\.750 (\(not unique: [0-9]+ more points? as low\) )?\(k_pi not determined: as low from 10 to 750\): k_s '
 opt -s topology=sipea -s gravity=off --vary k_s:10:750 --vary k_pi:10:750
 NCHECK=$((NCHECK + 1))
 grep -q "k_pi is not determined: p_avg_w stays within 1e-06 of its optimum for k_pi from 10 to 750" "$T/opt.err" ||
