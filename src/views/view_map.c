@@ -235,7 +235,11 @@ void vsx_view_map(const vsx_view *a, const vsx_map *m, const vsx_optim_result *o
 		snprintf(k0, sizeof k0, "%s = %s", mi->label, ddn);
 		vsx_plot_key(pl, dot, VSX_COL_DEFAULT, k0);
 	}
-	vsx_plot_key(pl, now, VSX_COL_GREEN, off ? "now: off the map" : "now");
+	/* the O under it: where O put the sliders */
+	int at_opt = opt && fabs(cx - opt->x[0]) <= 1e-6 * (xi->hi - xi->lo) &&
+		     fabs(cy - opt->x[1]) <= 1e-6 * (yi->hi - yi->lo);
+	vsx_plot_key(pl, now, VSX_COL_GREEN,
+		     off ? "now: off the map" : at_opt ? "now, at the optimum" : "now");
 	vsx_plot_render(pl, g, 0, 0);
 	vsx_plot_free(pl);
 	if (zmin <= zmax)

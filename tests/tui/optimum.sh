@@ -109,7 +109,10 @@ status_is c "O: the sopea's optimum" '^optimum of P_pos over k_s k_po 10\.\.750:
 opt -s topology=sopea --vary k_s:10:750 --vary k_po:10:750 --metric p_pos_w
 slider_near c "O, the sopea" k_s
 slider_near c "O, the sopea" k_po
-keys c u
+# the Map pane's plane is k_s x k_po: its optimum is where O went
+keys c 4
+see c "4: the current point at the map's optimum" "& now, at the optimum"
+keys c 1 u
 slider_is c "u: k_s back" k_s "50 Nm/rad"
 slider_is c "u: k_po back" k_po "50 Nm/rad"
 keys c q
