@@ -107,7 +107,7 @@ int mapjob_want(mapjob *j, const vsx_params *p, const vsx_axis axes[2], vsx_metr
 	j->done = 0;
 	j->total = 1;
 	j->running = 1;
-	if (pthread_create(&j->thread, NULL, run, j)) {
+	if (tui_thread_start(&j->thread, run, j)) {
 		j->running = 0;
 		j->failed = 1;
 		strcpy(j->err, "cannot start a worker thread");

@@ -2,12 +2,23 @@
  * the one O asks for, the Map pane's plane and the Laws pane's optimal
  * curve, a job each. A newer request cancels an older one
  * (vsx_optim_cancel_on: the run stops within an evaluation). */
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "tui.h"
 #include "vsx/views.h"
+
+int tui_thread_start(pthread_t *t, void *(*fn)(void *), void *arg)
+{
+	sigset_t all, old;
+	sigfillset(&all);
+	pthread_sigmask(SIG_BLOCK, &all, &old);
+	int st = pthread_create(t, NULL, fn, arg);
+	pthread_sigmask(SIG_SETMASK, &old, NULL);
+	return st;
+}
 
 void optjob_init(optjob *j)
 {
@@ -78,7 +89,7 @@ int optjob_want(optjob *j, const optreq *q)
 		return 0;
 	}
 	j->running = 1;
-	if (pthread_create(&j->thread, NULL, run, j)) {
+	if (tui_thread_start(&j->thread, run, j)) {
 		j->running = 0;
 		j->failed = 1;
 		snprintf(j->err, sizeof j->err, "cannot start a worker thread");

@@ -239,6 +239,10 @@ double mapjob_progress(const mapjob *j);
 int mapjob_failed(const mapjob *j, char *err, size_t len); /* its message into err */
 
 /* optjob.c */
+/* pthread_create with every signal blocked in the thread (and the
+ * threads it starts): SIGWINCH, SIGINT, ... reach the main thread, whose
+ * getch they wake */
+int tui_thread_start(pthread_t *t, void *(*fn)(void *), void *arg);
 void optjob_init(optjob *j);
 /* Starts (or keeps) the request; 1 when its result is ready. An older
  * request still running is cancelled. */
