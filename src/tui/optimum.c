@@ -101,11 +101,10 @@ int optimum_poll(app *a)
 {
 	if (!a->opt_pending)
 		return 0;
-	if (a->opt_key.running)
-		return 1;
-	optreq q = a->opt_key.req, now;
+	optreq q = a->opt_req, now;
 	char err[256];
-	const vsx_optim_result *r = optjob_result(&a->opt_key, &q);
+	int ready = optjob_want(&a->opt_key, &q); /* starts it once an older run ended */
+	const vsx_optim_result *r = ready ? optjob_result(&a->opt_key, &q) : NULL;
 	if (!r && !optjob_failed(&a->opt_key, &q, err, sizeof err))
 		return 1;
 	a->opt_pending = 0;
@@ -141,6 +140,7 @@ int optimum_key(app *a, int ch)
 		return TUI_HANDLED;
 	}
 	a->opt_pending = 1;
+	a->opt_req = q;
 	if (optjob_want(&a->opt_key, &q)) /* computed already */
 		optimum_poll(a);
 	else

@@ -1,11 +1,17 @@
 /* Optima computed on a worker thread, so that the keyboard never waits:
  * the one O asks for, the Map pane's plane and the Laws pane's optimal
  * curve, a job each. A newer request cancels an older one
- * (vsx_optim_cancel_on: the run stops within an evaluation). */
+ * (vsx_optim_cancel_on: the run stops within an evaluation) and starts
+ * once it has ended. */
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <unistd.h>
+#ifdef __linux__
+#include <sys/syscall.h>
+#endif
 
 #include "tui.h"
 #include "vsx/views.h"
@@ -26,9 +32,19 @@ void optjob_init(optjob *j)
 	pthread_mutex_init(&j->lock, NULL);
 }
 
+/* below the keyboard's thread: an optimum may take a second of both cores */
+static void lower_priority(void)
+{
+#ifdef __linux__
+	/* a thread's nice value is its own on Linux (elsewhere the process's) */
+	setpriority(PRIO_PROCESS, (id_t)syscall(SYS_gettid), 10);
+#endif
+}
+
 static void *run(void *arg)
 {
 	optjob *j = arg;
+	lower_priority();
 	const optreq *q = &j->req;
 	vsx_err e;
 	int st = q->over.n ? vsx_view_laws_optimum(&q->p, q->ax, &q->over, q->metric, &j->cancel,
@@ -73,10 +89,17 @@ int optjob_want(optjob *j, const optreq *q)
 {
 	if (j->started && !j->running)
 		join(j, 0);
-	/* the worker has ended (joined) or writes nothing of req */
-	if (j->have && same(&j->req, q) && (j->running || j->ready || j->failed))
-		return j->running ? 0 : j->ready;
-	join(j, 1);
+	int same_req = j->have && same(&j->req, q);
+	/* the keyboard does not wait for an older run: cancelled, it ends
+	 * within an evaluation, and a later frame starts this one */
+	if (j->running) {
+		if (!same_req)
+			j->cancel = 1;
+		return 0;
+	}
+	if (same_req && (j->ready || j->failed))
+		return j->ready;
+	join(j, 0);
 	free(j->r);
 	j->req = *q;
 	j->have = 1;

@@ -164,7 +164,8 @@ struct app {
 
 	mapjob job;
 	optjob opt_key, opt_map, opt_laws; /* O's, the Map pane's, the Laws pane's */
-	int opt_pending;      /* O waits for opt_key */
+	int opt_pending;      /* O waits for opt_key to compute opt_req */
+	optreq opt_req;
 	const char *preset_path;
 };
 
@@ -245,7 +246,8 @@ int mapjob_failed(const mapjob *j, char *err, size_t len); /* its message into e
 int tui_thread_start(pthread_t *t, void *(*fn)(void *), void *arg);
 void optjob_init(optjob *j);
 /* Starts (or keeps) the request; 1 when its result is ready. An older
- * request still running is cancelled. */
+ * request still running is cancelled, and this one starts on a later
+ * call once it has ended: call it again before each frame. */
 int optjob_want(optjob *j, const optreq *q);
 /* the ready result for q, or NULL */
 const vsx_optim_result *optjob_result(const optjob *j, const optreq *q);
