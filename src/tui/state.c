@@ -40,6 +40,9 @@ void app_init(app *a, const vsx_params *p)
 		if (!strcmp(a->sliders[i].pi->name, "k_s"))
 			a->sel = i;
 	mapjob_init(&a->job);
+	optjob_init(&a->opt_key);
+	optjob_init(&a->opt_map);
+	optjob_init(&a->opt_laws);
 	a->stale = STALE_LIVE | STALE_PIN;
 }
 
