@@ -168,6 +168,9 @@ int vsx_tui_main(const char *preset, int tour, const char *theme, int mouse)
 	noecho();
 	nonl();
 	keypad(stdscr, TRUE);
+	/* no line-breakout: an update that input interrupts would stay half
+	 * drawn when that input changes nothing */
+	typeahead(-1);
 	curs_set(0);
 	set_escdelay(25);
 	a.has_colors = has_colors();

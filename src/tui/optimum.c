@@ -4,6 +4,7 @@
  * the status line says what was optimised, the value, and where the
  * optimum is not one point (ties, a flat direction) or at an end. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "tui.h"
@@ -74,8 +75,16 @@ static void apply(app *a, const optreq *q, const vsx_optim_result *r)
 	vsx_params next = a->s.p;
 	vsx_err e;
 	char msg[1024];
+	/* to the 6 digits the slider and the status show: within the
+	 * optimiser's 1e-5 of the point, and the metric flat there */
+	double x[VSX_OPTIM_MAX_KEYS];
+	for (int k = 0; k < q->nax; k++) {
+		char d[32];
+		snprintf(d, sizeof d, "%.6g", r->x[k]);
+		x[k] = strtod(d, NULL);
+	}
 	for (int k = 0; k < q->nax; k++)
-		if (vsx_param_set_double(&next, q->ax[k].key, r->x[k], &e)) {
+		if (vsx_param_set_double(&next, q->ax[k].key, x[k], &e)) {
 			app_status(a, "optimum not applied: %s", e.msg);
 			return;
 		}
@@ -88,7 +97,7 @@ static void apply(app *a, const optreq *q, const vsx_optim_result *r)
 	n += (size_t)snprintf(msg + n, sizeof msg - n, ":");
 	for (int k = 0; k < q->nax && n < sizeof msg; k++)
 		n += (size_t)snprintf(msg + n, sizeof msg - n, " %s %.6g%s", q->ax[k].key->name,
-				      r->x[k], k + 1 < q->nax ? "," : "");
+				      x[k], k + 1 < q->nax ? "," : "");
 	if (n < sizeof msg)
 		n += (size_t)snprintf(msg + n, sizeof msg - n, " %s, %s %.6g %s", q->ax[0].key->unit,
 				      mi->label, r->value, mi->unit);

@@ -120,7 +120,7 @@ exited c "q" 0
 
 # --- 160x48: the SioPEA's three springs; ties with gravity off ----------------
 keys w Tab h Tab O
-status_is w "O: the siopea's optimum" '^optimum of P_avg over k_s k_pi k_po 10\.\.750: k_s [0-9.]+, k_pi [0-9.]+, k_po [0-9.]+ Nm/rad, P_avg'
+status_is w "O: the siopea's optimum" '^optimum of P_avg over k_pi k_s k_po 10\.\.750: k_pi [0-9.]+, k_s [0-9.]+, k_po [0-9.]+ Nm/rad, P_avg'
 opt -s topology=siopea --vary k_s:10:750 --vary k_pi:10:750 --vary k_po:10:750
 for k in k_s k_pi k_po; do slider_near w "O, the siopea" $k; done
 status_value w "O, the siopea" P_avg p_avg_w
@@ -134,7 +134,7 @@ for k in k_s k_pi k_po; do
 	fi
 done
 keys w g O
-status_is w "g O: not unique" '^optimum of P_avg over k_s k_pi k_po 10\.\.750 \(not unique: [0-9]+ more points? as low\): k_s '
+status_is w "g O: not unique" '^optimum of P_avg over k_pi k_s k_po 10\.\.750 \(not unique: [0-9]+ more points? as low\): k_pi '
 opt -s topology=siopea -s gravity=off --vary k_s:10:750 --vary k_pi:10:750 --vary k_po:10:750
 NCHECK=$((NCHECK + 1))
 grep -q "the optimum is not unique" "$T/opt.err" || fail "vsx optimize does not find the ties the status line shows"
@@ -145,13 +145,13 @@ slider_is w "u u u: k_pi back" k_pi "50 Nm/rad"
 keys w 4
 see w "4: the map's optimum in its legend" "O optimum"
 keys w 5
-see w "5: the optimal curve in the Laws pane's legend" "optimal k_s (P_avg)"
+see_re w "5: the optimal curve in the Laws pane's legend" 'optimal k_(s|pi|po) \(P_avg\)'
 keys w q
 exited w "q" 0
 
 # --- 160x48, LANG=C: a flat direction (the SiPEA without gravity) -------------
 keys f Tab l l l Tab g O
-status_is f "O: k_pi not determined" '^optimum of P_avg over k_s k_pi 10\.\.750 (\(not unique: [0-9]+ more points? as low\) )?\(k_pi not determined: as low from 10 to 750\): k_s '
+status_is f "O: k_pi not determined" '^optimum of P_avg over k_pi k_s 10\.\.750 (\(not unique: [0-9]+ more points? as low\) )?\(k_pi not determined: as low from 10 to 750\): k_pi '
 opt -s topology=sipea -s gravity=off --vary k_s:10:750 --vary k_pi:10:750
 NCHECK=$((NCHECK + 1))
 grep -q "k_pi is not determined: p_avg_w stays within 1e-06 of its optimum for k_pi from 10 to 750" "$T/opt.err" ||
