@@ -149,8 +149,13 @@ $(B)/fuzz/%: tests/fuzz/%.c tests/fuzz/fuzz.h $(B)/libvsxcore.a
 	$(CC) $(ALL_CPPFLAGS) $(PC_CFLAGS) $(ALL_CFLAGS) $(LDFLAGS) -fsanitize=fuzzer -o $@ $< \
 		$(B)/libvsxcore.a $(LDLIBS)
 
-bench: all
+bench: all $(B)/bench/map_bench
 	bench/map_vs_numpy.sh $(B)/vsx
+
+# the in-process timings bench/map_vs_numpy.sh prints
+$(B)/bench/map_bench: bench/map_bench.c $(B)/libvsxcore.a
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CPPFLAGS) $(PC_CFLAGS) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(B)/libvsxcore.a $(LDLIBS)
 
 # install-files copies what install built, and builds nothing itself
 install: all

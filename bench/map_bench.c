@@ -1,0 +1,79 @@
+/* Benchmark (not a test), run by bench/map_vs_numpy.sh: the Fig. 8
+ * cube's computation in-process (vsx_map_run, best of RUNS, on THREADS
+ * threads), and vsx_fmt_double over its values (ns a number, best of
+ * RUNS).
+ *
+ * usage: map_bench [--threads N] [--runs N] */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "vsx/map.h"
+#include "vsx/num.h"
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cube(vsx_map *m, int threads)
+{
+	static const char *spec[3] = { "k_s:10:750:75", "k_pi:10:750:75", "k_po:10:750:75" };
+	vsx_params p;
+	vsx_axis ax[3];
+	vsx_err e;
+	vsx_params_default(&p);
+	if (vsx_param_assign(&p, "topology=siopea", &e))
+		return fprintf(stderr, "map_bench: %s\n", e.msg), -1;
+	for (int k = 0; k < 3; k++)
+		if (vsx_axis_parse(spec[k], &ax[k], &e))
+			return fprintf(stderr, "map_bench: %s\n", e.msg), -1;
+	if (vsx_map_run(m, &p, ax, 3, threads, NULL, NULL, &e))
+		return fprintf(stderr, "map_bench: %s\n", e.msg), -1;
+	return 0;
+}
+
+int main(int argc, char **argv)
+{
+	int threads = 2, runs = 7;
+	for (int i = 1; i + 1 < argc; i += 2) {
+		if (!strcmp(argv[i], "--threads"))
+			threads = atoi(argv[i + 1]);
+		else if (!strcmp(argv[i], "--runs"))
+			runs = atoi(argv[i + 1]);
+	}
+	vsx_map m;
+	double best = 1e9;
+	for (int r = 0; r < runs; r++) {
+		double t0 = now();
+		if (cube(&m, threads))
+			return 2;
+		double t = now() - t0;
+		best = t < best ? t : best;
+		if (r + 1 < runs)
+			vsx_map_free(&m);
+	}
+	char *buf = malloc(m.npoints * VSX_NUM_BUF);
+	if (!buf)
+		return 2;
+	double fbest = 1e9;
+	size_t bytes = 0;
+	for (int r = 0; r < runs; r++) {
+		double t0 = now();
+		char *o = buf;
+		for (size_t g = 0; g < m.npoints; g++)
+			o += vsx_fmt_double(o, m.p_avg[g]);
+		double t = now() - t0;
+		fbest = t < fbest ? t : fbest;
+		bytes = (size_t)(o - buf);
+	}
+	printf("compute_ms=%.2f threads=%d points=%zu ns_per_point=%.1f fmt_ns=%.1f fmt_bytes=%zu\n",
+	       1e3 * best, threads, m.npoints, 1e9 * best / (double)m.npoints,
+	       1e9 * fbest / (double)m.npoints, bytes);
+	free(buf);
+	vsx_map_free(&m);
+	return 0;
+}
