@@ -1,6 +1,7 @@
-/* Power over a grid of one to three varied keys (Figs. 6-8). Work
- * that depends only on the trajectory is done once per frequency and
- * amplitude; the grid is spread over threads. */
+/* Power over a grid of one to six varied keys (Figs. 6-8), or over a
+ * block of its points. Work that depends only on the trajectory is done
+ * once per frequency and amplitude; the points are spread over
+ * threads. */
 #ifndef VSX_MAP_H
 #define VSX_MAP_H
 
@@ -9,10 +10,12 @@
 #include "vsx/metric.h"
 #include "vsx/params.h"
 
-#define VSX_MAP_MAX_AXES 3
+#define VSX_MAP_MAX_AXES 6
 #define VSX_MAP_MAX_VALUES VSX_METRIC_LIST_MAX
 #define VSX_AXIS_MAX_N 100000
+/* points held at once (one run's block) and points of a whole grid */
 #define VSX_MAP_MAX_POINTS 4000000
+#define VSX_MAP_MAX_TOTAL 1e15
 
 typedef struct {
 	const vsx_param_info *key;
@@ -41,7 +44,9 @@ typedef struct {
 typedef struct {
 	int naxes;
 	vsx_axis axis[VSX_MAP_MAX_AXES];
-	size_t npoints;
+	size_t total;   /* the grid's points */
+	size_t first;   /* the grid index of val[v][0] */
+	size_t npoints; /* the points held: first .. first + npoints - 1 */
 	int nvalues;
 	vsx_map_value value[VSX_MAP_MAX_VALUES];
 	double *val[VSX_MAP_MAX_VALUES]; /* npoints each, axis 0 varies slowest */
@@ -54,8 +59,10 @@ typedef struct {
 typedef int (*vsx_map_progress)(void *ctx, size_t done, size_t total);
 
 /* Checks the axes against the parameter set (keys mappable, used by
- * the topology, distinct, values in range, size within the limits). */
+ * the topology, distinct, values in range, the grid within
+ * VSX_MAP_MAX_TOTAL points). vsx_map_total: the grid's points. */
 int vsx_map_check(const vsx_params *base, const vsx_axis *axes, int naxes, vsx_err *e);
+size_t vsx_map_total(const vsx_axis *axes, int naxes);
 
 /* nthreads <= 0: one per online processor. m->val[] are allocated
  * here; release with vsx_map_free. vsx_map_run: p_avg and p_dd;
@@ -69,9 +76,17 @@ int vsx_map_run_metric(vsx_map *m, const vsx_params *base, const vsx_axis *axes,
 int vsx_map_run_values(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int naxes,
 		       const vsx_map_value *values, int nvalues, int nthreads,
 		       vsx_map_progress progress, void *ctx, vsx_err *e);
+/* The points first .. first + count - 1 of the grid (count at most
+ * VSX_MAP_MAX_POINTS): m->val[v][k] is grid point first + k; the same
+ * bits as a whole run's. vsx_map_run_values: the whole grid, within
+ * VSX_MAP_MAX_POINTS. */
+int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int naxes,
+		      const vsx_map_value *values, int nvalues, size_t first, size_t count,
+		      int nthreads, vsx_map_progress progress, void *ctx, vsx_err *e);
 void vsx_map_free(vsx_map *m);
 
-/* Index of grid point (i0, i1, i2) in the output arrays. */
-size_t vsx_map_index(const vsx_map *m, const int idx[VSX_MAP_MAX_AXES]);
+/* Grid index of point (i0, i1, ...), axis 0 slowest; minus m->first,
+ * its place in m->val[]. */
+size_t vsx_map_index(const vsx_map *m, const int *idx);
 
 #endif

@@ -230,6 +230,23 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 				a->have_axis[hit] = 1;
 				continue;
 			}
+			if ((v = opt_value(argc, argv, &i, "--axis"))) {
+				vsx_err e;
+				if (need("--axis", v))
+					return CLI_USAGE;
+				if (a->nmore == VSX_MAP_MAX_AXES)
+					return cli_error("--axis: a map has at most %d axes", VSX_MAP_MAX_AXES);
+				if (vsx_axis_parse(v, &a->more[a->nmore], &e))
+					return cli_error("--axis: %s", e.msg);
+				a->nmore++;
+				continue;
+			}
+			if ((v = opt_value(argc, argv, &i, "--shard"))) {
+				if (need("--shard", v))
+					return CLI_USAGE;
+				a->shard = v;
+				continue;
+			}
 		}
 		if ((allowed & OPT_METRIC) && (v = opt_value(argc, argv, &i, "--metric"))) {
 			vsx_err e;

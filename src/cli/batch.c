@@ -8,6 +8,9 @@
 #include "cli.h"
 #include "vsx/places.h"
 
+/* a preset's map axes: map_x, map_y, map_z */
+#define PRESET_AXES 3
+
 static void stem(const char *path, char *out, size_t len)
 {
 	const char *b = strrchr(path, '/');
@@ -105,13 +108,13 @@ static int run_one(const char *dir, const char *preset, const char *kind, const 
 		int n = 0;
 		vsx_err e;
 		st = CLI_OK;
-		for (int k = 0; k < VSX_MAP_MAX_AXES && o->map_axis[k][0]; k++)
+		for (int k = 0; k < PRESET_AXES && o->map_axis[k][0]; k++)
 			if (vsx_axis_parse(o->map_axis[k], &axes[n++], &e))
 				st = cli_error("batch: %s: map_%c: %s", preset, "xyz"[k], e.msg);
 		if (st == CLI_OK && n == 0)
 			st = cli_error("batch: %s: outputs = map needs map_x in [output]", preset);
 		if (st == CLI_OK)
-			st = write_map(&t, p, axes, n, o->map_metric, o->map_nmetrics, 0);
+			st = write_map(&t, p, axes, n, o->map_metric, o->map_nmetrics, 0, NULL);
 	}
 	if (table_close(&t) && st == CLI_OK)
 		st = (cli_error("batch: write error on %s", path), CLI_FAIL);
@@ -159,7 +162,7 @@ int cmd_batch(int argc, char **argv)
 		if (os[i].kinds & VSX_OUT_MAP) {
 			vsx_axis axes[VSX_MAP_MAX_AXES];
 			int n = 0;
-			for (int k = 0; k < VSX_MAP_MAX_AXES && os[i].map_axis[k][0]; k++, n++)
+			for (int k = 0; k < PRESET_AXES && os[i].map_axis[k][0]; k++, n++)
 				if (vsx_axis_parse(os[i].map_axis[k], &axes[n], &e))
 					return cli_error("%s:%d: map_%c: %s", a.presets[i], os[i].map_line[k],
 							 "xyz"[k], e.msg);

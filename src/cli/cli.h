@@ -65,8 +65,11 @@ typedef struct {
 	int have_from, have_to, have_points;
 	double from, to;
 	int points;
-	vsx_axis axis[VSX_MAP_MAX_AXES];
+	vsx_axis axis[VSX_MAP_MAX_AXES]; /* --x --y --z: 0 to 2 */
 	int have_axis[VSX_MAP_MAX_AXES];
+	vsx_axis more[VSX_MAP_MAX_AXES]; /* map --axis, in order, after --x --y --z */
+	int nmore;
+	const char *shard;               /* map --shard K/N */
 	const char *outdir;
 	int threads;
 	vsx_metric metrics[VSX_MAP_MAX_VALUES]; /* --metric KEY[,KEY...] */
@@ -104,9 +107,18 @@ void cli_warn_unused(const cli_args *a, const char *const *sets, int nsets);
 int write_report(table *t, const vsx_params *p);
 int write_bode(table *t, const vsx_params *p, double from, double to, int n);
 int write_laws(table *t, const vsx_params *p, double from, double to, int n);
-/* metrics: the value columns (nmetrics 0: p_avg_w and p_dd_w) */
+/* map --shard K/N: the K-th of N contiguous blocks of the grid's rows */
+#define MAP_SHARDS_MAX 1000000000
+typedef struct {
+	long k, n;
+} map_shard;
+int map_shard_parse(const char *v, map_shard *sh);
+/* the rows of shard sh: first .. end - 1 */
+void map_shard_rows(const map_shard *sh, size_t total, size_t *first, size_t *end);
+/* metrics: the value columns (nmetrics 0: p_avg_w and p_dd_w); sh:
+ * one shard (its rows; the header in shard 1), NULL: the whole grid */
 int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
-	      const vsx_metric *metrics, int nmetrics, int threads);
+	      const vsx_metric *metrics, int nmetrics, int threads, const map_shard *sh);
 
 int cmd_report(int argc, char **argv);
 int cmd_bode(int argc, char **argv);
@@ -147,6 +159,8 @@ extern const char *const cli_stiffness_keys[4]; /* plot --key */
  * order; returns their count */
 int cli_plot_metrics(const char *names[], int cap);
 const cli_command *cli_command_find(const char *name);
+/* map's axis k: --x, --y, --z (k 0 to 2), else --axis */
+const char *cli_axis_option(int k);
 void cli_command_offer(vsx_suggest *s); /* the command names to s */
 /* " (did you mean ...?)" or "": among the commands, the options of
  * OPT_ flags allowed, vsx's own options */

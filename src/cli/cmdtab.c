@@ -24,6 +24,7 @@ const cli_option cli_options[] = {
 	{ OPT_FORMAT, "--format" },
 	{ OPT_RANGE, "--from" }, { OPT_RANGE, "--to" }, { OPT_RANGE, "--points" },
 	{ OPT_AXES, "--x" }, { OPT_AXES, "--y" }, { OPT_AXES, "--z" },
+	{ OPT_AXES, "--axis" }, { OPT_AXES, "--shard" },
 	{ OPT_THREADS, "--threads" }, { OPT_METRIC, "--metric" },
 	{ OPT_OUTDIR, "-o" }, { OPT_OUTDIR, "--output" },
 	{ OPT_PLOT, "--width" }, { OPT_PLOT, "--height" }, { OPT_PLOT, "--ascii" },
@@ -40,6 +41,12 @@ const size_t cli_nglobal_options = sizeof cli_global_options / sizeof cli_global
 const char *const cli_plot_kinds[] = { "bode", "modes", "power", "map", "laws", "drive",
 				       "spectrum" };
 const size_t cli_nplot_kinds = sizeof cli_plot_kinds / sizeof cli_plot_kinds[0];
+
+const char *cli_axis_option(int k)
+{
+	static const char *const names[3] = { "--x", "--y", "--z" };
+	return k < 3 ? names[k] : "--axis";
+}
 
 const char *const cli_formats[2] = { "tsv", "csv" };
 const char *const cli_stiffness_keys[4] = { "k_s", "k_pi", "k_po", "k_p" };

@@ -79,6 +79,27 @@ int cmd_laws(int argc, char **argv)
 	return sweep(argc, argv, "laws", 0.1, 3.5, 400, write_laws);
 }
 
+/* map's axes: --x --y --z, then each --axis */
+static int map_axes(const cli_args *a, vsx_axis *axes, int *n)
+{
+	*n = 0;
+	if (!a->have_axis[0] && !a->nmore)
+		return cli_error("map: --x KEY:FROM:TO:N is required");
+	for (int k = 0; k < 3; k++) {
+		if (!a->have_axis[k])
+			continue;
+		if (k > *n)
+			return cli_error(k == 1 ? "map: --y needs --x" : "map: --z needs --y");
+		axes[(*n)++] = a->axis[k];
+	}
+	if (*n + a->nmore > VSX_MAP_MAX_AXES)
+		return cli_error("map: at most %d axes (--x, --y, --z and --axis), got %d",
+				 VSX_MAP_MAX_AXES, *n + a->nmore);
+	for (int k = 0; k < a->nmore; k++)
+		axes[(*n)++] = a->more[k];
+	return CLI_OK;
+}
+
 int cmd_map(int argc, char **argv)
 {
 	cli_args a;
@@ -87,30 +108,22 @@ int cmd_map(int argc, char **argv)
 	if (st)
 		return st < 0 ? CLI_OK : st;
 	vsx_axis axes[VSX_MAP_MAX_AXES];
+	map_shard sh = { 1, 1 };
 	int n = 0;
-	if (!a.have_axis[0]) {
+	if ((st = map_axes(&a, axes, &n)) || (a.shard && (st = map_shard_parse(a.shard, &sh)))) {
 		table_close(&t);
-		return cli_error("map: --x KEY:FROM:TO:N is required");
+		return st;
 	}
 	int drive = 0;
 	for (int k = 0; k < a.nmetrics; k++)
 		drive |= vsx_metric_table[a.metrics[k]].drive;
-	for (int k = 0; k < VSX_MAP_MAX_AXES; k++)
-		if (a.have_axis[k] && !strcmp(a.axis[k].key->section, "drive") && !drive)
-			cli_warning("--%c %s changes none of the columns (p_avg_w, p_dd_w); give a "
-				    "--metric of the drive", "xyz"[k], a.axis[k].key->name);
+	for (int k = 0; k < n; k++)
+		if (!strcmp(axes[k].key->section, "drive") && !drive)
+			cli_warning("%s %s changes none of the columns (p_avg_w, p_dd_w); give a "
+				    "--metric of the drive", cli_axis_option(k), axes[k].key->name);
 	if ((st = cli_trajectory(&a.p))) {
 		table_close(&t);
 		return st;
 	}
-	for (int k = 0; k < VSX_MAP_MAX_AXES; k++) {
-		if (!a.have_axis[k])
-			continue;
-		if (k > n) {
-			table_close(&t);
-			return cli_error("map: --z needs --y");
-		}
-		axes[n++] = a.axis[k];
-	}
-	return cli_finish(&t, write_map(&t, &a.p, axes, n, a.metrics, a.nmetrics, a.threads));
+	return cli_finish(&t, write_map(&t, &a.p, axes, n, a.metrics, a.nmetrics, a.threads, &sh));
 }

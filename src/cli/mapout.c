@@ -1,6 +1,7 @@
-/* vsx map's table: formatter threads turn chunks of rows into text
- * while the calling thread writes the finished chunks in order, so the
- * writing overlaps the formatting. */
+/* vsx map's table, a block of points at a time (memory does not grow
+ * with the grid): formatter threads turn chunks of a block's rows into
+ * text while the calling thread writes the finished chunks in order, so
+ * the writing overlaps the formatting. */
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
@@ -12,6 +13,7 @@
 #include "vsx/num.h"
 
 #define CHUNK 8192 /* rows */
+#define BLOCK ((size_t)1 << 19) /* points computed at once */
 #define MAX_THREADS 64
 #define RING (2 * MAX_THREADS) /* chunks formatted ahead of the writer */
 
@@ -60,7 +62,7 @@ static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 	int last_len[VSX_MAP_MAX_VALUES];
 	for (int v = 0; v < nv; v++)
 		last[v] = NAN, last_len[v] = 0;
-	size_t rest = g0;
+	size_t rest = m->first + g0;
 	for (int a = na - 1; a >= 0; a--) {
 		idx[a] = (int)(rest % (size_t)m->axis[a].n);
 		rest /= (size_t)m->axis[a].n;
@@ -171,10 +173,36 @@ out:
 	return st;
 }
 
-int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
-	      const vsx_metric *metrics, int nmetrics, int threads)
+int map_shard_parse(const char *v, map_shard *sh)
 {
-	vsx_map m;
+	char *slash = strchr(v, '/');
+	long k, n;
+	char kbuf[32];
+	if (!slash || (size_t)(slash - v) >= sizeof kbuf)
+		return cli_error("map: --shard must be K/N (shard K of N, 1 <= K <= N), got '%s'", v);
+	memcpy(kbuf, v, (size_t)(slash - v));
+	kbuf[slash - v] = '\0';
+	if (vsx_parse_int(kbuf, &k) || vsx_parse_int(slash + 1, &n) || n < 1 || n > MAP_SHARDS_MAX ||
+	    k < 1 || k > n)
+		return cli_error("map: --shard must be K/N with 1 <= K <= N <= %d, got '%s'",
+				 MAP_SHARDS_MAX, v);
+	sh->k = k;
+	sh->n = n;
+	return CLI_OK;
+}
+
+void map_shard_rows(const map_shard *sh, size_t total, size_t *first, size_t *end)
+{
+	/* floor(i total / n) without overflow: total = q n + r, r < n */
+	size_t n = (size_t)sh->n, q = total / n, r = total % n;
+	size_t i0 = (size_t)sh->k - 1, i1 = (size_t)sh->k;
+	*first = i0 * q + i0 * r / n;
+	*end = i1 * q + i1 * r / n;
+}
+
+int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
+	      const vsx_metric *metrics, int nmetrics, int threads, const map_shard *sh)
+{
 	vsx_err e;
 	vsx_map_value vals[VSX_MAP_MAX_VALUES] = { { VSX_MET_P_AVG, 0 }, { VSX_MET_P_DD, 0 } };
 	int nv = 2;
@@ -183,8 +211,11 @@ int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
 		for (int k = 0; k < nv; k++)
 			vals[k] = (vsx_map_value){ metrics[k], 0 };
 	}
-	if (vsx_map_run_values(&m, p, axes, naxes, vals, nv, threads, NULL, NULL, &e))
+	if (vsx_map_check(p, axes, naxes, &e))
 		return cli_error("map: %s", e.msg);
+	map_shard whole = { 1, 1 };
+	size_t g0, g1;
+	map_shard_rows(sh ? sh : &whole, vsx_map_total(axes, naxes), &g0, &g1);
 	if (threads <= 0) {
 		long cpus = sysconf(_SC_NPROCESSORS_ONLN);
 		threads = cpus > 0 ? (int)cpus : 1;
@@ -198,17 +229,27 @@ int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
 			st = cli_error("map: out of memory");
 			goto out;
 		}
-	for (int a = 0; a < naxes; a++)
-		table_str(t, axes[a].key->name);
-	for (int v = 0; v < nv; v++)
-		table_str(t, vsx_metric_table[vals[v].metric].key);
-	table_end_row(t);
-	st = write_rows(t, &m, at, threads);
+	if (!sh || sh->k == 1) {
+		for (int a = 0; a < naxes; a++)
+			table_str(t, axes[a].key->name);
+		for (int v = 0; v < nv; v++)
+			table_str(t, vsx_metric_table[vals[v].metric].key);
+		table_end_row(t);
+	}
+	for (size_t b = g0; b < g1 && st == CLI_OK && !t->failed; b += BLOCK) {
+		vsx_map m;
+		size_t n = g1 - b < BLOCK ? g1 - b : BLOCK;
+		if (vsx_map_run_block(&m, p, axes, naxes, vals, nv, b, n, threads, NULL, NULL, &e)) {
+			st = cli_error("map: %s", e.msg);
+			break;
+		}
+		st = write_rows(t, &m, at, threads);
+		vsx_map_free(&m);
+	}
 out:
 	for (int a = 0; a < naxes; a++) {
 		free(at[a].s);
 		free(at[a].len);
 	}
-	vsx_map_free(&m);
 	return st;
 }

@@ -91,12 +91,14 @@ void cli_warn_unused(const cli_args *a, const char *const *sets, int nsets)
 		} else if (a->have_over && a->over.key == pi) {
 			cli_warning("-s %s has no effect: --over sweeps %s", sets[i], pi->name);
 		} else {
-			for (int k = 0; k < VSX_MAP_MAX_AXES; k++)
-				if (a->have_axis[k] && a->axis[k].key == pi) {
-					cli_warning("-s %s has no effect: --%c varies %s", sets[i],
-						    "xyz"[k], pi->name);
+			for (int k = 0; k < 3 + a->nmore; k++) {
+				const vsx_axis *ax = k < 3 ? &a->axis[k] : &a->more[k - 3];
+				if ((k >= 3 || a->have_axis[k]) && ax->key == pi) {
+					cli_warning("-s %s has no effect: %s varies %s", sets[i],
+						    cli_axis_option(k), pi->name);
 					break;
 				}
+			}
 		}
 	}
 }

@@ -2,6 +2,7 @@
 #include <pthread.h>
 #include <stdio.h>
 #include <stdatomic.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -111,10 +112,18 @@ double vsx_axis_value(const vsx_axis *a, int i)
 	return v;
 }
 
+size_t vsx_map_total(const vsx_axis *axes, int naxes)
+{
+	size_t total = 1;
+	for (int i = 0; i < naxes; i++)
+		total *= (size_t)axes[i].n;
+	return total;
+}
+
 int vsx_map_check(const vsx_params *base, const vsx_axis *axes, int naxes, vsx_err *e)
 {
 	if (naxes < 1 || naxes > VSX_MAP_MAX_AXES)
-		return vsx_err_set(e, VSX_EINVAL, "a map needs one to three axes");
+		return vsx_err_set(e, VSX_EINVAL, "a map needs one to %d axes", VSX_MAP_MAX_AXES);
 	double total = 1;
 	for (int i = 0; i < naxes; i++) {
 		const vsx_param_info *pi = axes[i].key;
@@ -131,13 +140,13 @@ int vsx_map_check(const vsx_params *base, const vsx_axis *axes, int naxes, vsx_e
 			return vsx_err_set(e, VSX_ERANGE, "grid: %s", ve.msg);
 		total *= axes[i].n;
 	}
-	if (total > VSX_MAP_MAX_POINTS)
-		return vsx_err_set(e, VSX_ELIMIT, "grid of %.0f points exceeds the limit of %d points",
-				   total, VSX_MAP_MAX_POINTS);
+	if (total > VSX_MAP_MAX_TOTAL)
+		return vsx_err_set(e, VSX_ELIMIT, "grid of %.0f points exceeds the limit of %.0f points",
+				   total, VSX_MAP_MAX_TOTAL);
 	return VSX_OK;
 }
 
-size_t vsx_map_index(const vsx_map *m, const int idx[VSX_MAP_MAX_AXES])
+size_t vsx_map_index(const vsx_map *m, const int *idx)
 {
 	size_t k = 0;
 	for (int a = 0; a < m->naxes; a++)
@@ -150,17 +159,26 @@ static int is_traj_key(const vsx_param_info *pi)
 	return !strcmp(pi->name, "freq_hz") || !strcmp(pi->name, "amp_deg");
 }
 
+/* a run: the points of the block that differ only in the axes after
+ * the last trajectory axis (all stiffness), at prefix index o */
+typedef struct {
+	size_t combo, o; /* its trajectory combination, its index over axes 0 .. last */
+	size_t s0, s1;   /* its points: o * suffix + s0 .. o * suffix + s1 - 1 */
+} map_run;
+
 typedef struct {
 	vsx_map *m;
 	const vsx_params *base;
 	const vsx_traj *fixed_traj; /* non-sine trajectories: shared */
 	int tax[VSX_MAP_MAX_AXES], ntax; /* trajectory axes */
-	int sax[VSX_MAP_MAX_AXES], nsax; /* stiffness axes */
-	size_t ncombo, nstiff, chunk, ntasks;
+	int last;      /* the last trajectory axis, -1: none */
+	size_t suffix; /* the points of axes last + 1 ... */
+	map_run *runs; /* by trajectory combination */
+	size_t *start; /* start[r]: the points of the runs before r */
+	size_t nruns, chunk, ntasks;
 	double *values[VSX_MAP_MAX_AXES]; /* vsx_axis_value of every index */
 	atomic_size_t next, done;
 	atomic_int cancel;
-	int n;
 	int need_drive;     /* a value of the drive at each point */
 	int need_dd_drive;  /* a drive value of the direct drive */
 	int dd_per_point;   /* the direct drive varies with a stiffness axis (gear_ratio) */
@@ -172,17 +190,58 @@ typedef struct {
 	vsx_power *w;
 	double *scratch;
 	vsx_traj *traj;
-	long current;
+	size_t current;    /* the combination prepared; SIZE_MAX: none */
+	double pdd;        /* of the current combination */
 	vsx_drive_result dd; /* of the current combination */
 } worker;
 
-static void index_of(const job *j, const int *ax, int nax, size_t flat, int *idx)
+/* idx[a0 .. a1 - 1] of flat, the index over those axes (the last fastest) */
+static void index_of(const vsx_map *m, int a0, int a1, size_t flat, int *idx)
 {
-	for (int k = nax - 1; k >= 0; k--) {
-		int n = j->m->axis[ax[k]].n;
-		idx[ax[k]] = (int)(flat % (size_t)n);
-		flat /= (size_t)n;
+	for (int a = a1 - 1; a >= a0; a--) {
+		idx[a] = (int)(flat % (size_t)m->axis[a].n);
+		flat /= (size_t)m->axis[a].n;
 	}
+}
+
+static size_t combo_of(const job *j, const int *idx)
+{
+	size_t c = 0;
+	for (int k = 0; k < j->ntax; k++)
+		c = c * (size_t)j->m->axis[j->tax[k]].n + (size_t)idx[j->tax[k]];
+	return c;
+}
+
+static int by_combo(const void *a, const void *b)
+{
+	const map_run *x = a, *y = b;
+	if (x->combo != y->combo)
+		return x->combo < y->combo ? -1 : 1;
+	return (x->o > y->o) - (x->o < y->o);
+}
+
+/* the block's runs in the order of their trajectory combinations, so
+ * that each combination is prepared once a task */
+static int make_runs(job *j)
+{
+	vsx_map *m = j->m;
+	size_t g1 = m->first + m->npoints - 1, o0 = m->first / j->suffix, o1 = g1 / j->suffix;
+	int idx[VSX_MAP_MAX_AXES];
+	j->nruns = o1 - o0 + 1;
+	if (!(j->runs = malloc(sizeof j->runs[0] * j->nruns)) ||
+	    !(j->start = malloc(sizeof j->start[0] * (j->nruns + 1))))
+		return -1;
+	for (size_t o = o0; o <= o1; o++) {
+		index_of(m, 0, j->last + 1, o, idx);
+		j->runs[o - o0] = (map_run){ combo_of(j, idx), o, o == o0 ? m->first % j->suffix : 0,
+					     o == o1 ? g1 % j->suffix + 1 : j->suffix };
+	}
+	if (j->ntax)
+		qsort(j->runs, j->nruns, sizeof j->runs[0], by_combo);
+	j->start[0] = 0;
+	for (size_t r = 0; r < j->nruns; r++)
+		j->start[r + 1] = j->start[r] + j->runs[r].s1 - j->runs[r].s0;
+	return 0;
 }
 
 /* one value at one point: the drive's from r (the springs) or wk->dd
@@ -207,60 +266,77 @@ static double value_at(const worker *wk, const vsx_map_value *v, const vsx_power
 	return pr.p_peak;
 }
 
+/* the work that depends only on the trajectory of p */
+static void prepare(worker *wk, const vsx_params *p, size_t combo)
+{
+	const vsx_traj *tr = wk->j->fixed_traj;
+	if (!tr) {
+		vsx_traj_init(wk->traj, p, NULL); /* sine: cannot fail */
+		tr = wk->traj;
+	}
+	double G = p->gravity ? p->m_o * p->g * p->l : 0;
+	vsx_power_prepare(wk->w, tr, p->freq_hz, p->I_o, G);
+	wk->pdd = vsx_power_dd(wk->w);
+	wk->current = combo;
+}
+
+/* grid point idx into val[][k]; fresh: the direct drive is computed
+ * anew */
+static void run_point(worker *wk, vsx_params *p, const int *idx, size_t k, int fresh)
+{
+	job *j = wk->j;
+	vsx_map *m = j->m;
+	for (int a = 0; a < m->naxes; a++)
+		vsx_param_put_double(p, m->axis[a].key, j->values[a][idx[a]]);
+	size_t combo = combo_of(j, idx);
+	if (combo != wk->current) {
+		prepare(wk, p, combo);
+		fresh = 1;
+	}
+	vsx_power_model pm;
+	vsx_power_model_from_params(p, &pm);
+	vsx_drive dr;
+	vsx_drive_result r;
+	vsx_drive_from_params(p, &dr);
+	void (*eval)(const vsx_power *, const vsx_power_model *, const vsx_drive *, double *,
+		     vsx_drive_result *) = j->peaks ? vsx_drive_eval_model : vsx_drive_eval_means;
+	if (j->need_drive)
+		eval(wk->w, &pm, &dr, wk->scratch, &r);
+	if (j->need_dd_drive && (fresh || j->dd_per_point)) {
+		vsx_power_model dm;
+		vsx_drive_direct(&pm, &dm);
+		eval(wk->w, &dm, &dr, wk->scratch, &wk->dd);
+		wk->dd.p_dd_elec = wk->dd.p_elec;
+	}
+	for (int v = 0; v < m->nvalues; v++)
+		m->val[v][k] = value_at(wk, &m->value[v], &pm, &r, wk->pdd);
+}
+
+/* the points task * chunk ... of the block's runs in their order */
 static void run_task(worker *wk, size_t task)
 {
 	job *j = wk->j;
 	vsx_map *m = j->m;
-	size_t per_combo = (j->nstiff + j->chunk - 1) / j->chunk;
-	size_t combo = task / per_combo, s0 = (task % per_combo) * j->chunk;
-	size_t s1 = s0 + j->chunk < j->nstiff ? s0 + j->chunk : j->nstiff;
-	int idx[VSX_MAP_MAX_AXES] = { 0 };
-	vsx_params p = *j->base;
-	index_of(j, j->tax, j->ntax, combo, idx);
-	for (int k = 0; k < j->ntax; k++)
-		vsx_param_put_double(&p, m->axis[j->tax[k]].key, j->values[j->tax[k]][idx[j->tax[k]]]);
-	if (wk->current != (long)combo) {
-		const vsx_traj *tr = j->fixed_traj;
-		if (!tr) {
-			vsx_traj_init(wk->traj, &p, NULL); /* sine: cannot fail */
-			tr = wk->traj;
-		}
-		double G = p.gravity ? p.m_o * p.g * p.l : 0;
-		vsx_power_prepare(wk->w, tr, p.freq_hz, p.I_o, G);
-		wk->current = (long)combo;
+	size_t p0 = task * j->chunk, p1 = p0 + j->chunk < m->npoints ? p0 + j->chunk : m->npoints;
+	size_t lo = 0, hi = j->nruns; /* the run of p0: start[lo] <= p0 < start[lo + 1] */
+	while (hi - lo > 1) {
+		size_t mid = lo + (hi - lo) / 2;
+		*(j->start[mid] <= p0 ? &lo : &hi) = mid;
 	}
-	double pdd = vsx_power_dd(wk->w);
-	int fresh = 1;
-	index_of(j, j->sax, j->nsax, s0, idx);
-	for (size_t s = s0; s < s1; s++) {
-		if (s > s0) /* the next stiffness point: an odometer, the last axis fastest */
-			for (int k = j->nsax - 1; k >= 0; k--) {
-				int a = j->sax[k];
-				if (++idx[a] < m->axis[a].n)
-					break;
-				idx[a] = 0;
-			}
-		for (int k = 0; k < j->nsax; k++)
-			vsx_param_put_double(&p, m->axis[j->sax[k]].key, j->values[j->sax[k]][idx[j->sax[k]]]);
-		vsx_power_model pm;
-		vsx_power_model_from_params(&p, &pm);
-		size_t g = vsx_map_index(m, idx);
-		vsx_drive dr;
-		vsx_drive_result r;
-		vsx_drive_from_params(&p, &dr);
-		void (*eval)(const vsx_power *, const vsx_power_model *, const vsx_drive *, double *,
-			     vsx_drive_result *) = j->peaks ? vsx_drive_eval_model : vsx_drive_eval_means;
-		if (j->need_drive)
-			eval(wk->w, &pm, &dr, wk->scratch, &r);
-		if (j->need_dd_drive && (fresh || j->dd_per_point)) {
-			vsx_power_model dm;
-			vsx_drive_direct(&pm, &dm);
-			eval(wk->w, &dm, &dr, wk->scratch, &wk->dd);
-			wk->dd.p_dd_elec = wk->dd.p_elec;
+	int idx[VSX_MAP_MAX_AXES];
+	vsx_params p = *j->base;
+	for (size_t r = lo, pos = p0; pos < p1; r++) {
+		const map_run *ru = &j->runs[r];
+		size_t s = ru->s0 + (pos - j->start[r]);
+		size_t s1 = ru->s0 + ((p1 < j->start[r + 1] ? p1 : j->start[r + 1]) - j->start[r]);
+		index_of(m, 0, j->last + 1, ru->o, idx);
+		index_of(m, j->last + 1, m->naxes, s, idx);
+		for (size_t s_at = s; s < s1; s++, pos++) {
+			if (s > s_at) /* the next point: an odometer, the last axis fastest */
+				for (int a = m->naxes - 1; a > j->last && ++idx[a] == m->axis[a].n; a--)
+					idx[a] = 0;
+			run_point(wk, &p, idx, ru->o * j->suffix + s - m->first, pos == p0);
 		}
-		fresh = 0;
-		for (int v = 0; v < m->nvalues; v++)
-			m->val[v][g] = value_at(wk, &m->value[v], &pm, &r, pdd);
 	}
 }
 
@@ -310,17 +386,35 @@ int vsx_map_run_values(vsx_map *m, const vsx_params *base, const vsx_axis *axes,
 	int st = vsx_map_check(base, axes, naxes, e);
 	if (st)
 		return st;
+	return vsx_map_run_block(m, base, axes, naxes, values, nvalues, 0, vsx_map_total(axes, naxes),
+				 nthreads, progress, ctx, e);
+}
+
+int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int naxes,
+		      const vsx_map_value *values, int nvalues, size_t first, size_t count,
+		      int nthreads, vsx_map_progress progress, void *ctx, vsx_err *e)
+{
+	memset(m, 0, sizeof *m);
+	int st = vsx_map_check(base, axes, naxes, e);
+	if (st)
+		return st;
 	if (nvalues < 1 || nvalues > VSX_MAP_MAX_VALUES)
 		return vsx_err_set(e, VSX_EINVAL, "a map holds 1 to %d values", VSX_MAP_MAX_VALUES);
-	memset(m, 0, sizeof *m);
+	size_t total = vsx_map_total(axes, naxes);
+	if (count > VSX_MAP_MAX_POINTS)
+		return vsx_err_set(e, VSX_ELIMIT, "grid of %zu points exceeds the limit of %d points",
+				   count, VSX_MAP_MAX_POINTS);
+	if (count < 1 || first > total || count > total - first)
+		return vsx_err_set(e, VSX_EINVAL, "points %zu to %zu are not in a grid of %zu", first,
+				   first + count, total);
 	m->nvalues = nvalues;
 	memcpy(m->value, values, sizeof values[0] * (size_t)nvalues);
 	m->naxes = naxes;
-	m->npoints = 1;
-	for (int i = 0; i < naxes; i++) {
+	m->total = total;
+	m->first = first;
+	m->npoints = count;
+	for (int i = 0; i < naxes; i++)
 		m->axis[i] = axes[i];
-		m->npoints *= (size_t)axes[i].n;
-	}
 	job j;
 	memset(&j, 0, sizeof j);
 	j.m = m;
@@ -334,42 +428,41 @@ int vsx_map_run_values(vsx_map *m, const vsx_params *base, const vsx_axis *axes,
 		if (mi->drive && vsx_metric_peak(values[v].metric))
 			j.peaks = 1;
 	}
-	for (int i = 0; i < naxes; i++)
+	j.last = -1;
+	j.suffix = 1;
+	for (int i = 0; i < naxes; i++) {
 		if (!strcmp(axes[i].key->name, "gear_ratio"))
 			j.dd_per_point = 1;
-	j.ncombo = j.nstiff = 1;
-	for (int i = 0; i < naxes; i++) {
 		if (is_traj_key(axes[i].key)) {
 			j.tax[j.ntax++] = i;
-			j.ncombo *= (size_t)axes[i].n;
-		} else {
-			j.sax[j.nsax++] = i;
-			j.nstiff *= (size_t)axes[i].n;
+			j.last = i;
 		}
 	}
+	for (int i = j.last + 1; i < naxes; i++)
+		j.suffix *= (size_t)axes[i].n;
 	if (nthreads <= 0) {
 		long c = sysconf(_SC_NPROCESSORS_ONLN);
 		nthreads = c > 0 ? (int)c : 1;
 	}
 	if (nthreads > MAX_THREADS)
 		nthreads = MAX_THREADS;
-	j.chunk = j.nstiff / (size_t)(8 * nthreads) + 1;
+	j.chunk = count / (size_t)(8 * nthreads) + 1;
 	if (j.chunk < 256)
 		j.chunk = 256;
-	j.ntasks = j.ncombo * ((j.nstiff + j.chunk - 1) / j.chunk);
+	j.ntasks = (count + j.chunk - 1) / j.chunk;
 
 	/* the trajectory and the sampling it needs: for sine the largest
 	 * amplitude of the grid needs the most samples */
 	vsx_traj *shape = malloc(sizeof *shape);
 	int got = 1;
 	for (int v = 0; v < nvalues; v++)
-		got &= (m->val[v] = vsx_mem_alloc_large(sizeof(double) * m->npoints)) != NULL;
+		got &= (m->val[v] = vsx_mem_alloc_large(sizeof(double) * count)) != NULL;
 	m->p_avg = m->val[0];
 	m->p_dd = nvalues > 1 ? m->val[1] : NULL;
 	worker *wk = calloc((size_t)nthreads, sizeof *wk);
 	pthread_t *tid = calloc((size_t)nthreads, sizeof *tid);
-	if (!shape || !got || !wk || !tid) {
-		st = vsx_err_set(e, VSX_ENOMEM, "out of memory for a grid of %zu points", m->npoints);
+	if (!shape || !got || !wk || !tid || make_runs(&j)) {
+		st = vsx_err_set(e, VSX_ENOMEM, "out of memory for a grid of %zu points", count);
 		goto out;
 	}
 	for (int i = 0; i < naxes; i++) {
@@ -391,7 +484,7 @@ int vsx_map_run_values(vsx_map *m, const vsx_params *base, const vsx_axis *axes,
 	int n = vsx_power_size(shape);
 	for (int t = 0; t < nthreads; t++) {
 		wk[t].j = &j;
-		wk[t].current = -1;
+		wk[t].current = SIZE_MAX;
 		wk[t].w = vsx_power_alloc(n); /* FFTW plans: made before the threads run */
 		wk[t].scratch = wk[t].w ? malloc(sizeof(double) * (size_t)vsx_metric_scratch_len(wk[t].w)) : NULL;
 		wk[t].traj = malloc(sizeof(vsx_traj));
@@ -413,7 +506,7 @@ int vsx_map_run_values(vsx_map *m, const vsx_params *base, const vsx_axis *axes,
 			break;
 		run_task(&wk[0], t);
 		atomic_fetch_add(&j.done, 1);
-		if (progress && progress(ctx, atomic_load(&j.done) * m->npoints / j.ntasks, m->npoints))
+		if (progress && progress(ctx, atomic_load(&j.done) * count / j.ntasks, count))
 			atomic_store(&j.cancel, 1);
 	}
 	for (int t = 1; t <= started; t++)
@@ -430,6 +523,8 @@ out:
 	free(wk);
 	free(tid);
 	free(shape);
+	free(j.runs);
+	free(j.start);
 	for (int i = 0; i < naxes; i++)
 		free(j.values[i]);
 	if (st)

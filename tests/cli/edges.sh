@@ -524,12 +524,11 @@ ok map --x amp_deg:180:180:1 && check_awk "map --x amp_deg:180:180:1: one finite
 	'NR == 2 && ($1 != 180 || $2 !~ /^[0-9]/ || $3 !~ /^[0-9]/) { exit 1 } END { exit NR != 2 }' "$T/out"
 ok laws --from 1000000 --to 1000000 --points 1 && check_awk "laws at 1e6 Hz, one point: one finite row" \
 	'NR == 2 && ($1 != 1000000 || $2 !~ /^[0-9]/ || $3 !~ /^[0-9]/ || $4 != "nan") { exit 1 } END { exit NR != 2 }' "$T/out"
-# the limits are named: 100000 per axis, 4000000 per grid, 1000000 points
+# the limits are named: 100000 per axis, 1e15 per grid, 1000000 points
 err 2 "N = 100001 exceeds the limit of 100000 points per axis" map --x k_s:1:2:100001
 err 2 "N = 100001 exceeds the limit of 100000 points per axis" map -s topology=sipea --x k_s:1:2:2 --y k_pi:1:2:100001
-err 2 "grid of 4002000 points exceeds the limit of 4000000 points" map -s topology=sipea --x k_s:1:2:2001 --y k_pi:1:2:2000
-err 2 "grid of 4019200 points exceeds the limit of 4000000 points" \
-	map -s topology=siopea --x k_s:1:2:160 --y k_pi:1:2:160 --z k_po:1:2:157
+err 2 "grid of 2000000000000000 points exceeds the limit of 1000000000000000 points" \
+	map -s topology=siopea --x k_s:1:2:100000 --y k_pi:1:2:100000 --z k_po:1:2:100000 --axis freq_hz:1:2:2
 for c in bode laws; do
 	err 2 "--points must be a whole number from 1 to 1000000, got '1000001'" $c --points 1000001
 done

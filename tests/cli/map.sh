@@ -133,6 +133,77 @@ for n in 1 2 3 8; do
 		{ NCHECK=$((NCHECK + 1)); cmp -s "$T/out" "$T/m0" || fail "map --threads $n differs from the default"; }
 done
 
+# --- up to six axes: --x --y --z, then each --axis -------------------------------------------------
+G6="-s topology=siopea --x k_s:10:750:3 --y freq_hz:0.5:3:2 --axis k_pi:10:750:2 --axis amp_deg:5:20:2 --axis k_po:10:750:3 --axis gear_ratio:50:100:2"
+# shellcheck disable=SC2086
+if ok map $G6 --metric p_avg_w,p_elec_w; then
+	is "map, six axes: header" "$(sed -n 1p "$T/out")" \
+		"k_s	freq_hz	k_pi	amp_deg	k_po	gear_ratio	p_avg_w	p_elec_w"
+	grid_check "map, six axes" "$T/out" k_s:10:750:3 freq_hz:0.5:3:2 k_pi:10:750:2 amp_deg:5:20:2 \
+		k_po:10:750:3 gear_ratio:50:100:2
+	# a row against report at its parameters
+	row=$(sed -n 100p "$T/out")
+	set -- $row
+	ok report -s topology=siopea -s k_s="$1" -s freq_hz="$2" -s k_pi="$3" -s amp_deg="$4" \
+		-s k_po="$5" -s gear_ratio="$6" &&
+		is "map, six axes: row 99 is report's p_avg_w and p_elec_w" "$7	$8" \
+			"$(val p_avg_w "$T/out")	$(val p_elec_w "$T/out")"
+fi
+# --axis alone, and after --x: the same table as --x --y --z
+ok map -s topology=sipea --x k_s:10:750:4 --y k_pi:10:750:3 --z freq_hz:1:2:2 && cp "$T/out" "$T/xyz"
+ok map -s topology=sipea --axis k_s:10:750:4 --axis k_pi:10:750:3 --axis freq_hz:1:2:2 &&
+	{ NCHECK=$((NCHECK + 1)); cmp -s "$T/out" "$T/xyz" || fail "map --axis x3 differs from --x --y --z"; }
+ok map -s topology=sipea --x k_s:10:750:4 --axis k_pi:10:750:3 --axis freq_hz:1:2:2 &&
+	{ NCHECK=$((NCHECK + 1)); cmp -s "$T/out" "$T/xyz" || fail "map --x --axis --axis differs from --x --y --z"; }
+err 2 "map: at most 6 axes (--x, --y, --z and --axis), got 7" map $G6 --axis k_p:1:2:2
+err 2 "--axis: a map has at most 6 axes" map --axis k_s:1:2:2 --axis k_s:1:2:2 --axis k_s:1:2:2 \
+	--axis k_s:1:2:2 --axis k_s:1:2:2 --axis k_s:1:2:2 --axis k_s:1:2:2
+err 2 "grid: k_s given twice" map --x k_s:1:2:2 --axis k_s:3:4:2
+err 2 "--axis: grid must be KEY:FROM:TO:N" map --axis k_s:1:2
+err 2 "map: --y needs --x" map --y k_s:1:2:2 --axis k_pi:1:2:2
+warns "-s k_pi=3 has no effect: --axis varies k_pi" map -s topology=sipea -s k_pi=3 --x k_s:1:2:2 --axis k_pi:1:2:2
+
+# --- shards: the K-th of N contiguous row blocks, the header in shard 1 ------------------------------
+# 19 x 2 = 38 rows: 3, 7 and 50 do not divide it (50 shards: some empty)
+SH="-s topology=sipea --x k_s:10:750:19 --y k_pi:10:750:2"
+# shellcheck disable=SC2086
+ok map $SH && cp "$T/out" "$T/whole"
+for n in 1 3 7 50; do
+	: >"$T/cat"
+	k=1
+	while [ "$k" -le "$n" ]; do
+		# shellcheck disable=SC2086
+		ok map $SH --shard "$k/$n" && cat "$T/out" >>"$T/cat"
+		[ "$k" -eq 1 ] && is "map --shard 1/$n: the header first" "$(sed -n 1p "$T/out")" "k_s	k_pi	p_avg_w	p_dd_w"
+		if [ "$k" -eq 2 ]; then
+			NCHECK=$((NCHECK + 1))
+			grep -q k_s "$T/out" && fail "map --shard 2/$n: a header"
+		fi
+		k=$((k + 1))
+	done
+	NCHECK=$((NCHECK + 1))
+	cmp -s "$T/cat" "$T/whole" || fail "map: shards 1..$n concatenated differ from the whole map"
+done
+# shard sizes differ by one row at most: 38 rows in 7 are 5 or 6 each
+# shellcheck disable=SC2086
+ok map $SH --shard 4/7 && is "map --shard 4/7: 5 rows of 38" "$(wc -l <"$T/out")" 5
+# a grid of several blocks (560000 points) in shards
+BIG="-s topology=sipea --x k_s:10:750:800 --y k_pi:10:750:700"
+# shellcheck disable=SC2086
+ok map $BIG && mv "$T/out" "$T/bigwhole"
+: >"$T/cat"
+for k in 1 2 3; do
+	# shellcheck disable=SC2086
+	ok map $BIG --shard "$k/3" && cat "$T/out" >>"$T/cat"
+done
+NCHECK=$((NCHECK + 1))
+cmp -s "$T/cat" "$T/bigwhole" || fail "map: three shards of 560000 points differ from the whole map"
+rm -f "$T/cat" "$T/bigwhole"
+for bad in 0/3 4/3 1/0 junk 1/ /3 2 -1/3 1/3x 1.5/3 1/1000000001; do
+	err 2 "map: --shard must be K/N" map --x k_s:1:2:2 --shard "$bad"
+done
+err 2 "--shard needs a value" map --x k_s:1:2:2 --shard=
+
 # --- CSV, presets, -s ------------------------------------------------------------------------------
 ok map --x k_s:10:750:5 && cp "$T/out" "$T/m1"
 if ok map --x k_s:10:750:5 --format csv; then

@@ -102,7 +102,7 @@ static void test_map_check(void **state)
 	vsx_params p;
 	vsx_err e;
 	vsx_params_default(&p);
-	vsx_axis ax[4];
+	vsx_axis ax[7];
 	ax[0] = axis("k_pi:10:750:3");
 	assert_int_equal(vsx_map_check(&p, ax, 1, &e), VSX_EINVAL);
 	expect_contains(e.msg, "k_pi has no effect on topology sea");
@@ -116,14 +116,25 @@ static void test_map_check(void **state)
 	ax[0] = axis("freq_hz:0.1:1001:3");
 	assert_int_equal(vsx_map_check(&p, ax, 1, &e), VSX_ERANGE);
 	assert_int_equal(vsx_map_check(&p, ax, 0, &e), VSX_EINVAL);
-	assert_int_equal(vsx_map_check(&p, ax, 4, &e), VSX_EINVAL);
-	/* the point limit: 2000 x 2000 = 4e6 is allowed, one row more is not */
-	ax[0] = axis("k_s:10:750:2000");
+	assert_int_equal(vsx_map_check(&p, ax, 7, &e), VSX_EINVAL);
+	expect_contains(e.msg, "one to 6 axes");
+	/* the grid limit: 100000^3 = 1e15 is allowed, twice that is not */
+	p.topology = VSX_SIOPEA;
+	ax[0] = axis("k_s:10:750:100000");
+	ax[1] = axis("k_pi:10:750:100000");
+	ax[2] = axis("k_po:10:750:100000");
+	ax[3] = axis("freq_hz:0.1:3.5:2");
+	assert_int_equal(vsx_map_check(&p, ax, 3, &e), VSX_OK);
+	assert_int_equal(vsx_map_check(&p, ax, 4, &e), VSX_ELIMIT);
+	expect_contains(e.msg, "grid of 2000000000000000 points exceeds the limit of 1000000000000000");
+	/* a whole grid held in memory: 2000 x 2000 = 4e6 points, no more */
+	vsx_params_default(&p);
+	ax[0] = axis("k_s:10:750:2001");
 	ax[1] = axis("freq_hz:0.1:3.5:2000");
-	assert_int_equal(vsx_map_check(&p, ax, 2, &e), VSX_OK);
-	ax[1] = axis("freq_hz:0.1:3.5:2001");
-	assert_int_equal(vsx_map_check(&p, ax, 2, &e), VSX_ELIMIT);
-	expect_contains(e.msg, "4000000");
+	vsx_map m;
+	assert_int_equal(vsx_map_run(&m, &p, ax, 2, 1, NULL, NULL, &e), VSX_ELIMIT);
+	expect_contains(e.msg, "grid of 4002000 points exceeds the limit of 4000000 points");
+	assert_null(m.p_avg);
 	/* amp_deg only for the sine */
 	p.trajectory = VSX_TRAJ_HARMONICS;
 	ax[0] = axis("amp_deg:1:10:3");
@@ -278,6 +289,73 @@ static void test_threads_identical(void **state)
 	vsx_map_free(&d);
 }
 
+/* Blocks of a grid (vsx_map_run_block) hold the same bits as the whole
+ * run's slices, on grids of six axes with the trajectory keys in every
+ * place (slowest, between, fastest), and each point equals
+ * vsx_power_compute of its parameters; blocks that are out of the grid
+ * are refused. */
+static void test_blocks_equal_whole(void **state)
+{
+	(void)state;
+	vsx_params p;
+	vsx_params_default(&p);
+	p.topology = VSX_SIOPEA;
+	const char *grids[3][6] = {
+		{ "freq_hz:0.5:3:3", "amp_deg:5:20:2", "k_s:10:750:4", "k_pi:10:750:3",
+		  "k_po:10:750:2", "gear_ratio:50:100:2" },
+		{ "k_s:10:750:4", "freq_hz:0.5:3:3", "k_pi:10:750:3", "amp_deg:5:20:2",
+		  "k_po:10:750:2", "gear_ratio:50:100:2" },
+		{ "k_s:10:750:4", "k_pi:10:750:3", "k_po:10:750:2", "gear_ratio:50:100:2",
+		  "amp_deg:5:20:2", "freq_hz:0.5:3:3" },
+	};
+	vsx_map_value v[3] = { { VSX_MET_P_AVG, 0 }, { VSX_MET_P_ELEC, 0 }, { VSX_MET_P_ELEC, 1 } };
+	for (int g = 0; g < 3; g++) {
+		vsx_axis ax[6];
+		for (int a = 0; a < 6; a++)
+			ax[a] = axis(grids[g][a]);
+		vsx_map whole, b;
+		vsx_err e;
+		assert_int_equal(vsx_map_run_values(&whole, &p, ax, 6, v, 3, 2, NULL, NULL, &e), 0);
+		assert_int_equal(whole.npoints, 4 * 3 * 3 * 2 * 2 * 2);
+		assert_int_equal(whole.total, whole.npoints);
+		size_t cuts[] = { 0, 1, 100, 101, 287, 288 };
+		for (int c = 0; c + 1 < 6; c++) {
+			size_t n = cuts[c + 1] - cuts[c];
+			assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, v, 3, cuts[c], n, 2, NULL, NULL, &e), 0);
+			assert_int_equal(b.first, cuts[c]);
+			assert_int_equal(b.npoints, n);
+			for (int k = 0; k < 3; k++)
+				assert_memory_equal(b.val[k], whole.val[k] + cuts[c], sizeof(double) * n);
+			vsx_map_free(&b);
+		}
+		/* every point: its parameters through vsx_power_compute */
+		for (size_t k = 0; k < whole.npoints; k += 7) {
+			int idx[6];
+			size_t r = k;
+			vsx_params q = p;
+			for (int a = 5; a >= 0; a--) {
+				idx[a] = (int)(r % (size_t)ax[a].n);
+				r /= (size_t)ax[a].n;
+			}
+			assert_int_equal(vsx_map_index(&whole, idx), k);
+			for (int a = 0; a < 6; a++)
+				set_key(&q, ax[a].key, vsx_axis_value(&ax[a], idx[a]));
+			vsx_power_result pr;
+			assert_int_equal(vsx_power_compute(&q, &pr, &e), 0);
+			if (!(fabs(whole.p_avg[k] - pr.p_avg) <= 1e-12 * pr.p_avg))
+				fail_msg("grid %d point %zu: p_avg %.17g, compute %.17g", g, k,
+					 whole.p_avg[k], pr.p_avg);
+		}
+		assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, v, 3, 288, 1, 1, NULL, NULL, &e),
+				 VSX_EINVAL);
+		assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, v, 3, 200, 89, 1, NULL, NULL, &e),
+				 VSX_EINVAL);
+		assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, v, 3, 0, 0, 1, NULL, NULL, &e),
+				 VSX_EINVAL);
+		vsx_map_free(&whole);
+	}
+}
+
 typedef struct {
 	size_t calls, last, total, cancel_after;
 	int monotone;
@@ -326,6 +404,7 @@ int main(void)
 		cmocka_unit_test(test_axis_values),
 		cmocka_unit_test(test_axis_errors),
 		cmocka_unit_test(test_map_check),
+		cmocka_unit_test(test_blocks_equal_whole),
 		cmocka_unit_test(test_map_points_equal_compute),
 		cmocka_unit_test(test_map_reference_values),
 		cmocka_unit_test(test_threads_identical),
