@@ -69,7 +69,7 @@ _vsx() {
 		fi
 		return 0
 		;;
-	--x | --y | --z | --vary | --over)
+	--x | --y | --z | --axis | --vary | --over)
 		if [[ $cur != *:* ]]; then
 			compopt -o nospace 2>/dev/null
 			_vsx_reply "$pre$cur" $("$vsx" --complete keys map 2>/dev/null | sed "s|^\(.*\)$|$pre\1:|")
@@ -104,7 +104,7 @@ _vsx() {
 		COMPREPLY=($(compgen -f -- "$cur"))
 		return 0
 		;;
-	--from | --to | --points | --threads | --width | --height | --robust)
+	--from | --to | --points | --threads | --width | --height | --robust | --shard)
 		return 0
 		;;
 	esac

@@ -11,6 +11,7 @@ void help_main(FILE *fp)
 	      "       vsx report [PRESET] [-s KEY=VALUE]...\n"
 	      "       vsx bode   [PRESET] [-s ...] [--from HZ] [--to HZ] [--points N]\n"
 	      "       vsx map    [PRESET] [-s ...] --x KEY:FROM:TO:N [--y ...] [--z ...]\n"
+	      "                  [--axis KEY:FROM:TO:N]... [--shard K/N]\n"
 	      "       vsx laws   [PRESET] [-s ...] [--from HZ] [--to HZ] [--points N]\n"
 	      "       vsx optimize [PRESET] [-s ...] --vary KEY:FROM:TO [--vary ...] [--metric KEY]\n"
 	      "                  [--robust PCT] [--over KEY:FROM:TO:N]\n"
@@ -86,12 +87,16 @@ static const struct {
 	  "freq_hz mag_qo_db phase_qo_deg mag_qi_db phase_qi_deg.\n" },
 	{ "map",
 	  "usage: vsx map [PRESET] [-s KEY=VALUE]... --x KEY:FROM:TO:N [--y ...] [--z ...]\n"
-	  "               [--threads N] [--metric KEY[,KEY...]] [--format tsv|csv]\n"
-	  "Average power over a linear grid of one to three of k_s k_pi k_po k_p freq_hz\n"
-	  "amp_deg gear_ratio (both ends included). Columns: the varied keys, p_avg_w,\n"
-	  "p_dd_w; the --x key varies slowest. --metric: other value columns, up to 16 of\n"
-	  "the report's p_avg_w p_dd_w p_peak_w p_pos_w p_elec_w p_joule_w tau_rms_nm\n"
-	  "tau_peak_nm qd_peak_rads i_rms_a i_peak_a u_peak_v p_dd_elec_w.\n" },
+	  "               [--axis KEY:FROM:TO:N]... [--shard K/N] [--threads N]\n"
+	  "               [--metric KEY[,KEY...]] [--format tsv|csv]\n"
+	  "Average power over a linear grid of one to six of k_s k_pi k_po k_p freq_hz\n"
+	  "amp_deg gear_ratio (both ends included): --x --y --z, then each --axis.\n"
+	  "Columns: the varied keys, p_avg_w, p_dd_w; the first key varies slowest.\n"
+	  "--metric: other value columns, up to 16 of the report's p_avg_w p_dd_w\n"
+	  "p_peak_w p_pos_w p_elec_w p_joule_w tau_rms_nm tau_peak_nm qd_peak_rads\n"
+	  "i_rms_a i_peak_a u_peak_v p_dd_elec_w. --shard K/N: only the K-th of N\n"
+	  "contiguous blocks of the rows (the header in shard 1); the N shards\n"
+	  "concatenated are the whole table.\n" },
 	{ "laws",
 	  "usage: vsx laws [PRESET] [-s KEY=VALUE]... [--from HZ] [--to HZ] [--points N]\n"
 	  "Stiffness adjustment laws over a linear frequency grid (default 0.1 to 3.5 Hz,\n"

@@ -56,6 +56,10 @@ else
 	comp "--y f" "freq_hz:" map --x k_s : 1 : 2 : 3 --y f
 	comp "--z=k_p" "k_p: k_pi: k_po:" map --z = k_p
 	comp "--x k_s:1: numbers" "" map --x k_s : 1
+	comp "--axis: the keys a grid varies, : to follow" "k_s: k_pi: k_po: k_p: freq_hz: amp_deg: gear_ratio:" \
+		map --x k_s : 1 : 2 : 3 --axis ""
+	comp "--axis=f" "freq_hz:" map --axis = f
+	comp "--shard: K/N, nothing to offer" "" map --x k_s : 1 : 2 : 3 --shard ""
 	comp "plot: the seven pictures" "bode modes power map laws drive spectrum" plot ""
 	comp "plot --metric p_: the power figures" "p_avg_w p_peak_w p_pos_w p_elec_w p_joule_w" \
 		plot power --metric p_
@@ -72,7 +76,7 @@ else
 	comp "--metric, the next of a list" "p_avg_w,p_dd_w p_avg_w,p_dd_elec_w" map --metric p_avg_w,p_dd
 	comp "--format=c" "csv" bode --format = c
 	comp "report's options" "--help -h -s --set --format" report -
-	comp "map's long options" "--help --set --format --x --y --z --threads --metric" map --
+	comp "map's long options" "--help --set --format --x --y --z --axis --shard --threads --metric" map --
 	comp "plot's --w" "--width" plot map --w
 	comp "batch's options" "--help -h -o --output --format" batch -
 	comp "presets by name (presets/ of the source tree)" "fig6a-sea fig6b-pea" report fig6

@@ -156,7 +156,7 @@ err 2 "N must be a whole number >= 1" map --x k_s:1:2:-3
 err 2 "grid k_s: N = 1 needs FROM = TO" map --x k_s:1:2:1
 err 2 "grid k_pi: N = 1 needs FROM = TO" map -s topology=sipea --x k_s:1:2:2 --y k_pi:5:6:1
 err_re 2 "exceeds the limit" map --x k_s:1:2:100000000
-err_re 2 "grid.*exceeds the limit" map -s topology=siopea --x k_s:1:2:10000 --y k_pi:1:2:10000 --z k_po:1:2:10000 --axis freq_hz:1:2:100
+err_re 2 "grid.*exceeds the limit" map -s topology=siopea --x k_s:1:2:100000 --y k_pi:1:2:100000 --z k_po:1:2:100000 --axis freq_hz:1:2:2
 # the grid's ends are checked like -s values
 err_re 2 "grid: k_s must be > 0 Nm/rad.*got 0" map --x k_s:0:20:2
 err_re 2 "grid: k_s must be > 0 Nm/rad.*got -3" map --x k_s:10:-3:2
