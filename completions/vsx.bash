@@ -81,7 +81,7 @@ _vsx() {
 		return 0
 		;;
 	--format)
-		_vsx_reply "$pre$cur" $("$vsx" --complete formats 2>/dev/null | sed "s|^|$pre|")
+		_vsx_reply "$pre$cur" $("$vsx" --complete formats "$cmd" 2>/dev/null | sed "s|^|$pre|")
 		return 0
 		;;
 	--metric)

@@ -18,8 +18,7 @@ if [ "$kind" = test ] || [ "$kind" = bench ]; then
 	command -v tmux >/dev/null 2>&1 || need="$need tmux"
 	command -v mandoc >/dev/null 2>&1 || need="$need mandoc"
 	command -v python3 >/dev/null 2>&1 || need="$need python3"
-fi
-if [ "$kind" = bench ]; then
+	# the .npy tests and the benchmarks load with numpy
 	/usr/bin/python3 -c 'import numpy' 2>/dev/null || need="$need python3-numpy"
 fi
 

@@ -188,13 +188,20 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 		}
 		if ((allowed & OPT_FORMAT) && (v = opt_value(argc, argv, &i, "--format"))) {
 			a->have_format = 1;
+			int npy_ok = !strcmp(command, "map");
+			a->npy = !strcmp(v, "npy");
 			if (!strcmp(v, "csv"))
 				a->csv = 1;
 			else if (!strcmp(v, "tsv"))
 				a->csv = 0;
-			else
-				return cli_error("--format must be tsv or csv, got '%s'%s", v,
-						 vsx_suggest_list(v, cli_formats, 2, hint, sizeof hint));
+			else if (a->npy && !npy_ok)
+				return cli_error("%s: --format npy is for map's table alone; give tsv or csv",
+						 command);
+			else if (!a->npy)
+				return cli_error("--format must be tsv%s csv%s, got '%s'%s", npy_ok ? "," : " or",
+						 npy_ok ? " or npy" : "", v,
+						 vsx_suggest_list(v, cli_formats, npy_ok ? 3 : 2, hint,
+								  sizeof hint));
 			continue;
 		}
 		if (allowed & OPT_RANGE) {

@@ -13,10 +13,10 @@
 /* exit statuses */
 enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
 
-/* buffered TSV/CSV writer */
+/* buffered TSV/CSV writer (npy: map's rows as binary, npymap.c) */
 typedef struct {
 	FILE *fp;
-	int csv;
+	int csv, npy;
 	int col;
 	char *buf;
 	size_t len, cap;
@@ -62,6 +62,7 @@ typedef struct {
 	const char *presets[256];   /* batch */
 	int npresets;
 	int csv, have_format;
+	int npy;                    /* map --format npy */
 	int have_from, have_to, have_points;
 	double from, to;
 	int points;
@@ -107,6 +108,14 @@ void cli_warn_unused(const cli_args *a, const char *const *sets, int nsets);
 int write_report(table *t, const vsx_params *p);
 int write_bode(table *t, const vsx_params *p, double from, double to, int n);
 int write_laws(table *t, const vsx_params *p, double from, double to, int n);
+/* npy.c: a .npy (version 1.0) header for rows of n little-endian
+ * doubles named names, padded so that the data start at a multiple of
+ * NPY_ALIGN bytes; its length, 0 when it does not fit in cap */
+#define NPY_ALIGN 64
+#define NPY_HEADER_MAX 4096
+size_t npy_header(char *buf, size_t cap, const char *const *names, int n, size_t rows);
+char *npy_put_f8(char *o, double x); /* x little-endian at o; o + 8 */
+
 /* map --shard K/N: the K-th of N contiguous blocks of the grid's rows */
 #define MAP_SHARDS_MAX 1000000000
 typedef struct {
@@ -153,7 +162,7 @@ extern const char *const cli_global_options[];
 extern const size_t cli_nglobal_options;
 extern const char *const cli_plot_kinds[];
 extern const size_t cli_nplot_kinds;
-extern const char *const cli_formats[2];        /* tsv, csv */
+extern const char *const cli_formats[3];        /* tsv, csv, npy (map alone) */
 extern const char *const cli_stiffness_keys[4]; /* plot --key */
 /* the keys plot --metric takes (vsx_view_metric_ok), in the table's
  * order; returns their count */

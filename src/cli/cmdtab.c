@@ -48,7 +48,7 @@ const char *cli_axis_option(int k)
 	return k < 3 ? names[k] : "--axis";
 }
 
-const char *const cli_formats[2] = { "tsv", "csv" };
+const char *const cli_formats[3] = { "tsv", "csv", "npy" };
 const char *const cli_stiffness_keys[4] = { "k_s", "k_pi", "k_po", "k_p" };
 
 int cli_plot_metrics(const char *names[], int cap)

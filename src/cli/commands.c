@@ -1,5 +1,6 @@
 /* report, bode, laws, map: parse, compute, print to stdout */
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "vsx/sweep.h"
@@ -121,6 +122,12 @@ int cmd_map(int argc, char **argv)
 		if (!strcmp(axes[k].key->section, "drive") && !drive)
 			cli_warning("%s %s changes none of the columns (p_avg_w, p_dd_w); give a "
 				    "--metric of the drive", cli_axis_option(k), axes[k].key->name);
+	if (a.npy && isatty(STDOUT_FILENO)) {
+		table_close(&t);
+		return cli_error("map: --format npy writes binary, not to a terminal: redirect standard "
+				 "output to a file (> map.npy)");
+	}
+	t.npy = a.npy;
 	if ((st = cli_trajectory(&a.p))) {
 		table_close(&t);
 		return st;

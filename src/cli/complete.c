@@ -112,12 +112,13 @@ int cli_complete(int argc, char **argv, FILE *fp)
 			for (int k = 0; k < VSX_NMET; k++)
 				fprintf(fp, "%s\n", vsx_metric_table[k].key);
 	} else if (!strcmp(what, "formats")) {
-		list(fp, cli_formats, 2);
+		/* formats map: npy too */
+		list(fp, cli_formats, arg && !strcmp(arg, "map") ? 3 : 2);
 	} else if (!strcmp(what, "presets")) {
 		st = presets(fp);
 	} else {
 		return cli_error("--complete: commands, options [COMMAND], keys [map], stiffness, "
-				 "values KEY, kinds, metrics, formats or presets, got '%s'", what);
+				 "values KEY, kinds, metrics, formats [map] or presets, got '%s'", what);
 	}
 	if (fflush(fp) || ferror(fp))
 		return cli_error("write error on standard output"), CLI_FAIL;

@@ -88,7 +88,7 @@ static const struct {
 	{ "map",
 	  "usage: vsx map [PRESET] [-s KEY=VALUE]... --x KEY:FROM:TO:N [--y ...] [--z ...]\n"
 	  "               [--axis KEY:FROM:TO:N]... [--shard K/N] [--threads N]\n"
-	  "               [--metric KEY[,KEY...]] [--format tsv|csv]\n"
+	  "               [--metric KEY[,KEY...]] [--format tsv|csv|npy]\n"
 	  "Average power over a linear grid of one to six of k_s k_pi k_po k_p freq_hz\n"
 	  "amp_deg gear_ratio (both ends included): --x --y --z, then each --axis.\n"
 	  "Columns: the varied keys, p_avg_w, p_dd_w; the first key varies slowest.\n"
@@ -96,7 +96,8 @@ static const struct {
 	  "p_peak_w p_pos_w p_elec_w p_joule_w tau_rms_nm tau_peak_nm qd_peak_rads\n"
 	  "i_rms_a i_peak_a u_peak_v p_dd_elec_w. --shard K/N: only the K-th of N\n"
 	  "contiguous blocks of the rows (the header in shard 1); the N shards\n"
-	  "concatenated are the whole table.\n" },
+	  "concatenated are the whole table. --format npy: a NumPy .npy file (each\n"
+	  "shard one of its rows), never to a terminal.\n" },
 	{ "laws",
 	  "usage: vsx laws [PRESET] [-s KEY=VALUE]... [--from HZ] [--to HZ] [--points N]\n"
 	  "Stiffness adjustment laws over a linear frequency grid (default 0.1 to 3.5 Hz,\n"

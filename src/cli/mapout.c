@@ -17,10 +17,11 @@
 #define MAX_THREADS 64
 #define RING (2 * MAX_THREADS) /* chunks formatted ahead of the writer */
 
-/* formatted values of one axis, each computed once */
+/* the values of one axis and their text, each computed once */
 typedef struct {
 	char (*s)[VSX_NUM_BUF];
 	unsigned char *len;
+	double *v;
 } axis_text;
 
 typedef struct {
@@ -33,6 +34,7 @@ typedef struct {
 	const vsx_map *m;
 	const axis_text *at;
 	char sep;
+	int npy; /* rows of little-endian doubles, not text */
 	size_t nchunks, next, written;
 	int nslots;
 	slot s[RING];
@@ -44,10 +46,13 @@ static int axis_text_init(axis_text *at, const vsx_axis *a)
 {
 	at->s = malloc(sizeof at->s[0] * (size_t)a->n);
 	at->len = malloc((size_t)a->n);
-	if (!at->s || !at->len)
+	at->v = malloc(sizeof at->v[0] * (size_t)a->n);
+	if (!at->s || !at->len || !at->v)
 		return -1;
-	for (int i = 0; i < a->n; i++)
-		at->len[i] = (unsigned char)vsx_fmt_double(at->s[i], vsx_axis_value(a, i));
+	for (int i = 0; i < a->n; i++) {
+		at->v[i] = vsx_axis_value(a, i);
+		at->len[i] = (unsigned char)vsx_fmt_double(at->s[i], at->v[i]);
+	}
 	return 0;
 }
 
@@ -71,6 +76,13 @@ static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 		if (g > g0) /* the next grid point: the last axis fastest */
 			for (int a = na - 1; a >= 0 && ++idx[a] == m->axis[a].n; a--)
 				idx[a] = 0;
+		if (p->npy) {
+			for (int a = 0; a < na; a++)
+				o = npy_put_f8(o, p->at[a].v[idx[a]]);
+			for (int v = 0; v < nv; v++)
+				o = npy_put_f8(o, m->val[v][g]);
+			continue;
+		}
 		for (int a = 0; a < na; a++) {
 			memcpy(o, p->at[a].s[idx[a]], p->at[a].len[idx[a]]);
 			o += p->at[a].len[idx[a]];
@@ -124,6 +136,7 @@ static int write_rows(table *t, const vsx_map *m, const axis_text *at, int threa
 	p.m = m;
 	p.at = at;
 	p.sep = t->csv ? ',' : '\t';
+	p.npy = t->npy;
 	p.nchunks = (m->npoints + CHUNK - 1) / CHUNK;
 	p.nslots = 2 * threads;
 	if ((size_t)p.nslots > p.nchunks)
@@ -229,12 +242,21 @@ int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
 			st = cli_error("map: out of memory");
 			goto out;
 		}
-	if (!sh || sh->k == 1) {
-		for (int a = 0; a < naxes; a++)
-			table_str(t, axes[a].key->name);
-		for (int v = 0; v < nv; v++)
-			table_str(t, vsx_metric_table[vals[v].metric].key);
-		table_end_row(t);
+	const char *names[VSX_MAP_MAX_AXES + VSX_MAP_MAX_VALUES];
+	for (int a = 0; a < naxes; a++)
+		names[a] = axes[a].key->name;
+	for (int v = 0; v < nv; v++)
+		names[naxes + v] = vsx_metric_table[vals[v].metric].key;
+	if (t->npy) { /* every shard a .npy file of its rows */
+		char head[NPY_HEADER_MAX];
+		size_t n = npy_header(head, sizeof head, names, naxes + nv, g1 - g0);
+		if (!n) {
+			st = cli_error("map: the .npy header is too long");
+			goto out;
+		}
+		table_write(t, head, n);
+	} else if (!sh || sh->k == 1) {
+		table_header(t, names, naxes + nv);
 	}
 	for (size_t b = g0; b < g1 && st == CLI_OK && !t->failed; b += BLOCK) {
 		vsx_map m;
@@ -250,6 +272,7 @@ out:
 	for (int a = 0; a < naxes; a++) {
 		free(at[a].s);
 		free(at[a].len);
+		free(at[a].v);
 	}
 	return st;
 }

@@ -72,6 +72,7 @@ else
 	comp "optimize's long options" "--help --set --format --metric --vary --robust --over" optimize --
 	comp "plot --key" "k_s k_pi k_po k_p" plot power --key ""
 	comp "--format" "tsv csv" report --format ""
+	comp "map --format: npy too" "tsv csv npy" map --format ""
 	comp "--metric p_e" "p_elec_w" map --metric p_e
 	comp "--metric, the next of a list" "p_avg_w,p_dd_w p_avg_w,p_dd_elec_w" map --metric p_avg_w,p_dd
 	comp "--format=c" "csv" bode --format = c
