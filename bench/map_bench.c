@@ -3,7 +3,7 @@
  * threads), and vsx_fmt_double over its values (ns a number, best of
  * RUNS).
  *
- * usage: map_bench [--threads N] [--runs N] */
+ * usage: map_bench [--threads N] [--runs N] [--n POINTS_PER_AXIS] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,15 +19,18 @@ static double now(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static int cube(vsx_map *m, int threads)
+static int cube(vsx_map *m, int threads, int n)
 {
-	static const char *spec[3] = { "k_s:10:750:75", "k_pi:10:750:75", "k_po:10:750:75" };
+	static const char *key[3] = { "k_s", "k_pi", "k_po" };
+	char spec[3][64];
 	vsx_params p;
 	vsx_axis ax[3];
 	vsx_err e;
 	vsx_params_default(&p);
 	if (vsx_param_assign(&p, "topology=siopea", &e))
 		return fprintf(stderr, "map_bench: %s\n", e.msg), -1;
+	for (int k = 0; k < 3; k++)
+		snprintf(spec[k], sizeof spec[k], "%s:10:750:%d", key[k], n);
 	for (int k = 0; k < 3; k++)
 		if (vsx_axis_parse(spec[k], &ax[k], &e))
 			return fprintf(stderr, "map_bench: %s\n", e.msg), -1;
@@ -38,18 +41,20 @@ static int cube(vsx_map *m, int threads)
 
 int main(int argc, char **argv)
 {
-	int threads = 2, runs = 7;
+	int threads = 2, runs = 7, n = 75;
 	for (int i = 1; i + 1 < argc; i += 2) {
 		if (!strcmp(argv[i], "--threads"))
 			threads = atoi(argv[i + 1]);
 		else if (!strcmp(argv[i], "--runs"))
 			runs = atoi(argv[i + 1]);
+		else if (!strcmp(argv[i], "--n"))
+			n = atoi(argv[i + 1]);
 	}
 	vsx_map m;
 	double best = 1e9;
 	for (int r = 0; r < runs; r++) {
 		double t0 = now();
-		if (cube(&m, threads))
+		if (cube(&m, threads, n))
 			return 2;
 		double t = now() - t0;
 		best = t < best ? t : best;

@@ -5,6 +5,7 @@
  * each factor's sign changes between samples find them, its degree-7
  * polynomial through 8 neighbouring samples places them, and that of P
  * gives F from the sample before. */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -186,6 +187,113 @@ static void crossing(runs *r, double Fz)
 	r->found++;
 }
 
+static double runs_total(const runs *r, int sym, double Fend)
+{
+	if (sym == SYM_QUARTER)
+		return r->found ? r->total + fabs(r->first) + fabs(Fend - r->prev) : fabs(Fend);
+	return r->found ? r->total + fabs(Fend - r->prev + r->first) : fabs(Fend);
+}
+
+/* The exact path: the factors' series summed for one point, and P's
+ * own series from its samples (band-limited, so exact) */
+typedef struct {
+	const double *ca, *cb; /* A's and B's nh cosine then nh sine coefficients */
+	const double *pa, *pb; /* P's, np each */
+	int nh, np;
+	double omega, h;
+} exact;
+
+/* A, B, dA/dt, dB/dt at t */
+static void exact_at(const exact *x, double t, double v[4])
+{
+	double c1 = cos(x->omega * t), s1 = sin(x->omega * t), ck = 1, sk = 0;
+	double a = 0, b = 0, da = 0, db = 0;
+	for (int k = 0; k < x->nh; k++) {
+		a += x->ca[k] * ck + x->ca[x->nh + k] * sk;
+		b += x->cb[k] * ck + x->cb[x->nh + k] * sk;
+		da += k * (x->ca[x->nh + k] * ck - x->ca[k] * sk);
+		db += k * (x->cb[x->nh + k] * ck - x->cb[k] * sk);
+		double cn = ck * c1 - sk * s1;
+		sk = sk * c1 + ck * s1;
+		ck = cn;
+	}
+	v[0] = a;
+	v[1] = b;
+	v[2] = x->omega * da;
+	v[3] = x->omega * db;
+}
+
+/* the antiderivative of P from 0 to t, on P's series */
+static double exact_F(const exact *x, double t)
+{
+	double c1 = cos(x->omega * t), s1 = sin(x->omega * t), ck = c1, sk = s1, F = 0;
+	for (int k = 1; k < x->np; k++) {
+		F += (x->pa[k] * sk + x->pb[k] * (1 - ck)) / k;
+		double cn = ck * c1 - sk * s1;
+		sk = sk * c1 + ck * s1;
+		ck = cn;
+	}
+	return x->pa[0] * t + F / x->omega;
+}
+
+/* F at the root of factor kind (0: A, 1: B) near u in segment i, the
+ * root placed by Newton on the factor's series */
+static double exact_crossing(const exact *x, int i, double u, int kind)
+{
+	double h = x->h, z0 = (i + u) * h, z = z0, v[4];
+	for (int it = 0; it < 4 && u > 0 && u < 1; it++) {
+		exact_at(x, z, v);
+		if (v[2 + kind] == 0)
+			break;
+		double zn = z - v[kind] / v[2 + kind];
+		if (!(fabs(zn - z0) < 0.5 * h) || zn == z)
+			break;
+		z = zn;
+	}
+	return exact_F(x, z);
+}
+
+/* the series of one point into work: A's and B's from the basis, P's
+ * by a transform of its samples over the period (from P[0 .. m] by the
+ * symmetry) */
+static void exact_init(exact *x, const absint_series *S, const double *P, int m, int sym,
+		       double h, double *work)
+{
+	int nh = S->nh, n = m * sym;
+	double *ca = work, *cb = work + 2 * nh, *pa = cb + 2 * nh, *pb = pa + n / 2;
+	memset(work, 0, sizeof(double) * (size_t)(4 * nh));
+	for (int k = 0; k < nh; k++) {
+		for (int j = 0; j < S->na; j++) {
+			ca[k] += S->wa[j] * S->a[j][k];
+			ca[nh + k] += S->wa[j] * S->a[j][S->stride + k];
+		}
+		for (int j = 0; j < S->nb; j++) {
+			cb[k] += S->wb[j] * S->b[j][k];
+			cb[nh + k] += S->wb[j] * S->b[j][S->stride + k];
+		}
+	}
+	double *in = vsx_fft_input(S->fft);
+	for (int i = 0; i < n; i++) {
+		int r = sym == SYM_FULL ? i : i % (n / 2); /* P has period T/2 */
+		double sg = 1;
+		if (sym == SYM_QUARTER && r > m) /* odd about T/4 */
+			r = 2 * m - r, sg = -1;
+		in[i] = sg * P[r];
+	}
+	vsx_fft_execute(S->fft);
+	vsx_fft_series(S->fft, n / 2, pa, pb);
+	*x = (exact){ ca, cb, pa, pb, nh, n / 2, S->omega, h };
+}
+
+/* Each root's F from the local polynomial of P is off by about as
+ * much as it differs from that of the stencil one sample later, and
+ * the sum of the antiderivatives by their rounding: where those
+ * differences, EXACT_FACTOR times, and the rounding exceed EXACT_TOL of
+ * the total, the roots are placed on the factors' series and P
+ * integrated on its own instead. */
+#define EXACT_FACTOR 4
+#define EXACT_TOL 1e-11
+
 /* slope sign of an odd-about-the-sample factor against its next sample:
  * a root inside the segment when they differ */
 static int odd_end_root(const double *X, int i, int dir)
@@ -216,12 +324,15 @@ static int factor_roots(const double *X, const uint64_t *cross, const uint64_t *
 }
 
 double absint(const double *A, const double *B, const double *P, int m, int sym, double h,
-	      const absint_F *F, long long *flags)
+	      const absint_F *F, const absint_series *S, long long *flags, double *work)
 {
-	double Fend = F_at(F, m), cp[NLOC];
+	double Fend = F_at(F, m), cp[NLOC], cq[NLOC], est = 0;
 	int nw = WORDS(m);
 	uint64_t *ca = (uint64_t *)flags, *da = ca + nw, *cb = da + nw, *db = cb + nw;
 	uint64_t *any = db + nw;
+	/* the roots in order (segment, u, factor), for the exact path */
+	int nroot = 0, cap = S ? (ABS_WORK(m * sym) - 4 * S->nh - m * sym) / 3 : 0;
+	double *root = S ? work + 4 * S->nh + m * sym : NULL;
 	runs r = { 0, 0, 0, 0 };
 	bits_of(A, m, ca, da);
 	bits_of(B, m, cb, db);
@@ -242,25 +353,54 @@ double absint(const double *A, const double *B, const double *P, int m, int sym,
 				break;
 			double u[8];
 			int nu = factor_roots(A, ca, da, i, m, sym, 'A', u);
+			int na = nu;
 			nu += factor_roots(B, cb, db, i, m, sym, 'B', u + nu);
 			if (!nu)
 				continue;
+			int kind[8]; /* of each root: 0 a root of A, 1 of B */
+			for (int k = 0; k < nu; k++)
+				kind[k] = k >= na;
 			for (int k = 1; k < nu; k++) /* insertion sort: a few entries */
 				for (int j = k; j > 0 && u[j] < u[j - 1]; j--) {
 					double t = u[j];
+					int kt = kind[j];
 					u[j] = u[j - 1];
 					u[j - 1] = t;
+					kind[j] = kind[j - 1];
+					kind[j - 1] = kt;
 				}
 			local_poly(P, i, cp);
-			double Fi = F_at(F, i);
-			for (int k = 0; k < nu; k++)
-				crossing(&r, Fi + h * poly_int(cp, u[k]));
+			if (S) /* the stencil one sample later, for the error */
+				local_poly(P, i + 1, cq);
+			double Fi = F_at(F, i), Fn = NAN;
+			for (int k = 0; k < nu; k++) {
+				/* from the nearer sample: u > 1/2, back from i + 1 */
+				int back = u[k] > 0.5;
+				double a = back ? 1 : 0, I = poly_int(cp, u[k]) - poly_int(cp, a);
+				if (S)
+					est += fabs(poly_int(cq, u[k] - 1) - poly_int(cq, a - 1) - I);
+				if (back && isnan(Fn))
+					Fn = F_at(F, i + 1);
+				crossing(&r, (back ? Fn : Fi) + h * I);
+				if (nroot < cap) {
+					root[3 * nroot] = i;
+					root[3 * nroot + 1] = u[k];
+					root[3 * nroot + 2] = kind[k];
+				}
+				nroot++;
+			}
 		}
-	double total;
-	if (sym == SYM_QUARTER)
-		total = r.found ? r.total + fabs(r.first) + fabs(Fend - r.prev) : fabs(Fend);
-	else
-		total = r.found ? r.total + fabs(Fend - r.prev + r.first) : fabs(Fend);
+	double total = runs_total(&r, sym, Fend);
+	double err = EXACT_FACTOR * h * est + 2 * DBL_EPSILON * F->scale;
+	if (S && nroot <= cap && err > EXACT_TOL * total) {
+		exact x;
+		exact_init(&x, S, P, m, sym, h, work);
+		runs e = { 0, 0, 0, 0 };
+		for (int k = 0; k < nroot; k++)
+			crossing(&e, exact_crossing(&x, (int)root[3 * k], root[3 * k + 1],
+						    (int)root[3 * k + 2]));
+		total = runs_total(&e, sym, exact_F(&x, m * h));
+	}
 	return sym * total;
 }
 

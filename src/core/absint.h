@@ -4,6 +4,8 @@
 #ifndef VSX_ABSINT_H
 #define VSX_ABSINT_H
 
+#include "vsx/fft.h"
+
 #define ABS_NLOC 8  /* samples in a local polynomial */
 #define ABS_LOC0 3  /* of them before the segment start */
 #define ABS_PAD_AFTER (ABS_NLOC - ABS_LOC0 + 1)
@@ -15,11 +17,30 @@
  * m = n / sym segments carry the whole integral. */
 enum { SYM_FULL = 1, SYM_HALF = 2, SYM_QUARTER = 4 };
 
-/* Exact antiderivative of P at the samples: sum of wt[k] phi[k][i] */
+/* The factors as Fourier series over the period (t = 0 at sample 0):
+ * A = sum_j wa[j] a[j], B = sum_j wb[j] b[j], each series nh cosine
+ * coefficients, then nh sine ones stride entries later. Where the
+ * local polynomials are not accurate enough, absint places the roots
+ * and integrates P between them on these. */
+typedef struct {
+	const double *a[4], *b[2];
+	double wa[4], wb[2];
+	int na, nb, nh, stride;
+	double omega;
+	vsx_fft *fft; /* of the period's n samples: P's own series */
+} absint_series;
+
+/* work absint needs with series: doubles, for n samples a period */
+#define ABS_WORK(n) (8 * (n) + 64)
+
+/* Exact antiderivative of P at the samples: sum of wt[k] phi[k][i];
+ * scale, the sum of |wt[k]| max |phi[k]| (the size of its rounding
+ * errors, over DBL_EPSILON) */
 typedef struct {
 	const double *phi[8];
 	double wt[8];
 	int nphi;
+	double scale;
 } absint_F;
 
 void absint_init(void); /* once, before any thread uses it */
@@ -29,9 +50,11 @@ void absint_init(void); /* once, before any thread uses it */
 void absint_pad(double *X, int m, int sym, char kind);
 
 /* A, B, P padded; m segments of width h; flags: scratch of
- * ABS_FLAGS(m) entries. Returns the integral of |P| over the whole period. */
+ * ABS_FLAGS(m) entries; S (NULL: the polynomials alone) and work of
+ * ABS_WORK(n) doubles, n = m * sym. Returns the integral of |P| over
+ * the whole period. */
 double absint(const double *A, const double *B, const double *P, int m, int sym, double h,
-	      const absint_F *F, long long *flags);
+	      const absint_F *F, const absint_series *S, long long *flags, double *work);
 
 /* max |P| over the samples, refined on the parabola through the
  * neighbours of the largest */

@@ -135,6 +135,15 @@ void vsx_fft_antiderivative(vsx_fft *f, double omega, double *out)
 	out[f->n] = mean * T;
 }
 
+void vsx_fft_series(const vsx_fft *f, int nh, double *a, double *b)
+{
+	const double complex *S = (const double complex *)f->spec;
+	for (int k = 0; k < nh && k < f->nc - 1; k++) {
+		a[k] = (k ? 2 : 1) * creal(S[k]) / f->n;
+		b[k] = k ? -2 * cimag(S[k]) / f->n : 0;
+	}
+}
+
 double vsx_fft_harmonic(const vsx_fft *f, int k)
 {
 	const double complex *S = (const double complex *)f->spec;

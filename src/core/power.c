@@ -25,18 +25,19 @@ int vsx_power_n(const vsx_power *w)
 
 int vsx_power_scratch_len(const vsx_power *w)
 {
-	/* three padded sample arrays, then a flag per sample */
-	return 3 * PADDED(w->n) + 2 * w->n + 3;
+	/* three padded sample arrays, a flag per sample, absint's work */
+	return 3 * PADDED(w->n) + 2 * w->n + 3 + ABS_WORK(w->n);
 }
 
 /* the arrays in a scratch block */
 static void layout(const vsx_power *w, double *s, double **A, double **B, double **P,
-		   long long **f)
+		   long long **f, double **work)
 {
 	*A = s + LOC0;
 	*B = *A + PADDED(w->n);
 	*P = *B + PADDED(w->n);
 	*f = (long long *)(*P - LOC0 + PADDED(w->n));
+	*work = (double *)*f + 2 * w->n + 3;
 }
 
 double vsx_power_dd(const vsx_power *w)
@@ -104,11 +105,13 @@ vsx_power *vsx_power_alloc(int n)
 		for (int k = 0; k < 2; k++)
 			ok &= (w->phi[j][k] = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
 	ok &= (w->phi_dd = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
+	for (int b = 0; b < NBASIS; b++)
+		ok &= (w->ser[b] = malloc(sizeof(double) * (size_t)n)) != NULL;
 	for (int k = 0; k < NSQ_TT + NSQ_QQ + 6; k++)
 		ok &= (w->phi_sq[k] = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
 	ok &= (w->dd_buf = malloc(sizeof(double) * (size_t)vsx_power_scratch_len(w))) != NULL;
 	if (ok)
-		layout(w, w->dd_buf, &w->ddA, &w->ddB, &w->ddP, &w->dd_flags);
+		layout(w, w->dd_buf, &w->ddA, &w->ddB, &w->ddP, &w->dd_flags, &w->dd_work);
 	if (!ok) {
 		vsx_power_free(w);
 		return NULL;
@@ -127,6 +130,8 @@ void vsx_power_free(vsx_power *w)
 		for (int k = 0; k < 2; k++)
 			free(w->phi[j][k]);
 	free(w->phi_dd);
+	for (int b = 0; b < NBASIS; b++)
+		free(w->ser[b]);
 	for (int k = 0; k < NSQ_TT + NSQ_QQ + 6; k++)
 		free(w->phi_sq[k]);
 	free(w->dd_buf);
@@ -141,6 +146,35 @@ static void antiderivative_of_product(vsx_power *w, const double *a, const doubl
 		in[i] = a[i] * b[i];
 	vsx_fft_execute(w->fft);
 	vsx_fft_antiderivative(w->fft, omega, out);
+}
+
+static double max_abs(const double *x, int n)
+{
+	double m = 0;
+	for (int i = 0; i < n; i++)
+		m = fmax(m, fabs(x[i]));
+	return m;
+}
+
+/* the basis signals' Fourier series, to the last harmonic any of them
+ * has above rounding */
+static void series(vsx_power *w)
+{
+	int n = w->n, nh = n / 2;
+	w->nser = 1;
+	for (int b = 0; b < NBASIS; b++) {
+		memcpy(vsx_fft_input(w->fft), w->x[b], sizeof(double) * (size_t)n);
+		vsx_fft_execute(w->fft);
+		vsx_fft_series(w->fft, nh, w->ser[b], w->ser[b] + nh);
+		double top = 0;
+		for (int k = 0; k < nh; k++)
+			top = fmax(top, fmax(fabs(w->ser[b][k]), fabs(w->ser[b][nh + k])));
+		for (int k = nh - 1; k >= w->nser; k--)
+			if (fabs(w->ser[b][k]) > 1e-17 * top || fabs(w->ser[b][nh + k]) > 1e-17 * top) {
+				w->nser = k + 1;
+				break;
+			}
+	}
 }
 
 /* Symmetry of the trajectory (see absint.h): half-wave when q_o(t +
@@ -196,6 +230,10 @@ void vsx_power_prepare(vsx_power *w, const vsx_traj *tr, double freq_hz, double 
 		vsx_fft_execute(w->fft);
 		vsx_fft_antiderivative(w->fft, omega, w->phi_sq[k++]);
 	}
+	series(w);
+	for (int j = 0; j < 4; j++)
+		for (int l = 0; l < 2; l++)
+			w->phimax[j][l] = max_abs(w->phi[j][l], n + 1);
 	w->omega = omega;
 	w->sym = symmetry(tr);
 	int m = n / w->sym;
@@ -207,8 +245,11 @@ void vsx_power_prepare(vsx_power *w, const vsx_traj *tr, double freq_hz, double 
 	absint_pad(w->ddA, m, w->sym, 'A');
 	absint_pad(w->ddB, m, w->sym, 'B');
 	absint_pad(w->ddP, m, w->sym, 'P');
-	absint_F F = { { w->phi_dd }, { 1 }, 1 };
-	w->p_dd = absint(w->ddA, w->ddB, w->ddP, m, w->sym, w->T / n, &F, w->dd_flags) / w->T;
+	absint_F F = { { w->phi_dd }, { 1 }, 1, max_abs(w->phi_dd, n + 1) };
+	absint_series S = { { w->ser[T0] }, { w->ser[Q1] }, { 1 }, { 1 }, 1, 1, w->nser, n / 2, omega,
+			    w->fft };
+	w->p_dd = absint(w->ddA, w->ddB, w->ddP, m, w->sym, w->T / n, &F, &S, w->dd_flags,
+			 w->dd_work) / w->T;
 }
 
 void vsx_power_model_from_params(const vsx_params *p, vsx_power_model *m)
@@ -254,35 +295,49 @@ static void samples(const vsx_power *w, const double c[4], const double d[2],
 	absint_pad(P, m, w->sym, 'P');
 }
 
-static void weights(const vsx_power *w, const double c[4], const double d[2], absint_F *F)
+static void weights(const vsx_power *w, const double c[4], const double d[2], absint_F *F,
+		    absint_series *S)
 {
 	F->nphi = 8;
+	F->scale = 0;
 	for (int j = 0; j < 4; j++)
 		for (int k = 0; k < 2; k++) {
 			F->phi[2 * j + k] = w->phi[j][k];
 			F->wt[2 * j + k] = c[j] * d[k];
+			F->scale += fabs(c[j] * d[k]) * w->phimax[j][k];
 		}
+	*S = (absint_series){ .na = 4, .nb = 2, .nh = w->nser, .stride = w->n / 2, .omega = w->omega,
+			      .fft = w->fft };
+	for (int j = 0; j < 4; j++) {
+		S->a[j] = w->ser[TI_BASIS[j]];
+		S->wa[j] = c[j];
+	}
+	for (int k = 0; k < 2; k++) {
+		S->b[k] = w->ser[QI_BASIS[k]];
+		S->wb[k] = d[k];
+	}
 }
 
 double vsx_power_avg(const vsx_power *w, const vsx_power_model *m, double *scratch)
 {
-	double c[4], d[2], *A, *B, *P;
+	double c[4], d[2], *A, *B, *P, *work;
 	long long *f;
 	absint_F F;
+	absint_series S;
 	vsx_power_coefficients(m, c, d);
-	layout(w, scratch, &A, &B, &P, &f);
+	layout(w, scratch, &A, &B, &P, &f, &work);
 	samples(w, c, d, A, B, P);
-	weights(w, c, d, &F);
-	return absint(A, B, P, w->n / w->sym, w->sym, w->T / w->n, &F, f) / w->T;
+	weights(w, c, d, &F, &S);
+	return absint(A, B, P, w->n / w->sym, w->sym, w->T / w->n, &F, &S, f, work) / w->T;
 }
 
 void vsx_power_eval(const vsx_power *w, const vsx_power_model *m, double *scratch,
 		    vsx_power_result *r)
 {
 	r->p_avg = vsx_power_avg(w, m, scratch);
-	double *A, *B, *P;
+	double *A, *B, *P, *work;
 	long long *f;
-	layout(w, scratch, &A, &B, &P, &f);
+	layout(w, scratch, &A, &B, &P, &f, &work);
 	r->p_peak = absint_peak(P, w->n / w->sym);
 	r->e_cycle = r->p_avg * w->T;
 	r->p_dd = w->p_dd;

@@ -18,6 +18,7 @@ struct vsx_power {
 	vsx_fft *fft;
 	double *x[NBASIS];  /* n samples each */
 	double *phi[4][2];  /* antiderivative of TI_BASIS[j] * QI_BASIS[k], n+1 */
+	double phimax[4][2]; /* max |phi[j][k]| */
 	/* antiderivatives of TI_j TI_l (j <= l, row by row), QI_j QI_l,
 	 * then of TI_0..3 and QI_0..1 alone: n+1 each */
 	double *phi_sq[NSQ_TT + NSQ_QQ + 6];
@@ -25,8 +26,13 @@ struct vsx_power {
 	double *dd_buf;     /* tau_o, q_o', their product: padded, and flags */
 	double *ddA, *ddB, *ddP;
 	long long *dd_flags;
+	double *dd_work;
 	double p_dd;
 	int sym;            /* SYM_* of the prepared trajectory */
+	/* Fourier series of each basis signal: nser cosine then nser sine
+	 * coefficients (absint's exact roots and integrals) */
+	double *ser[NBASIS];
+	int nser;
 };
 
 void vsx_power_coefficients(const vsx_power_model *m, double c[4], double d[2]);

@@ -430,6 +430,111 @@ static void test_small_power_lobe_between_samples(void **state)
 	close_rel(r.p_avg, ref.p_avg, 1e-4, "SioPEA 550/130/420 p_avg (issue: 1e-4)");
 }
 
+/* ---- Gauss-Legendre between the zeros ---- */
+static const double GLX[4] = { 0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+			       0.9602898564975363 };
+static const double GLW[4] = { 0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+			       0.1012285362903763 };
+
+static long double gl8(const bf_model *m, double a, double b)
+{
+	long double s = 0;
+	double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+	for (int g = 0; g < 4; g++)
+		s += GLW[g] * ((long double)bf_power(m, mid - half * GLX[g], NULL) +
+			       bf_power(m, mid + half * GLX[g], NULL));
+	return s * half;
+}
+
+/* The mean of |P| over a period: the zeros of P are its sign changes
+ * over GL_N samples, each bisected to the last bit; the integral of P
+ * between consecutive zeros is 8-point Gauss-Legendre over the pieces
+ * of the sample grid (split at the zeros), where P is a smooth
+ * function; *nzero the zeros found. (Two zeros between two samples,
+ * 1/GL_N of a period apart, would be missed: the cases here have none
+ * nearer than 1/50.) */
+#define GL_N 20000
+
+static double gl_reference(const vsx_params *p, int *nzero)
+{
+	bf_model m = bf_of(p);
+	const double T = 1 / p->freq_hz, h = T / GL_N;
+	long double total = 0, run = 0, first = 0;
+	int zeros = 0;
+	double ta = 0, pa = bf_power(&m, 0, NULL);
+	for (int j = 0; j < GL_N; j++) {
+		double tb = j + 1 < GL_N ? (j + 1) * h : T, pb = bf_power(&m, tb, NULL);
+		if ((pa < 0) != (pb < 0)) {
+			double lo = ta, hi = tb, flo = pa;
+			for (;;) {
+				double mid = 0.5 * (lo + hi);
+				if (mid <= lo || mid >= hi)
+					break;
+				double fm = bf_power(&m, mid, NULL);
+				if ((fm < 0) == (flo < 0))
+					lo = mid, flo = fm;
+				else
+					hi = mid;
+			}
+			run += gl8(&m, ta, lo);
+			if (zeros++)
+				total += fabsl(run);
+			else
+				first = run;
+			run = gl8(&m, lo, tb);
+		} else {
+			run += gl8(&m, ta, tb);
+		}
+		ta = tb;
+		pa = pb;
+	}
+	*nzero = zeros;
+	/* the run across the period's end joins the first */
+	total += zeros ? fabsl(run + first) : fabsl(run);
+	return (double)(total / T);
+}
+
+/* The valley the issue names: SioPEA k_s 40, k_pi 700, k_po 170 at
+ * 2.5 Hz, where tau_i nearly cancels and its zeros (0, 0.044 T,
+ * 0.456 T, ... and q_i''s at T/4, 3T/4) lie between the kernel's 64
+ * samples: p_avg within 1e-10 of the reference here (it was 5.8e-8
+ * off before the roots were placed on the series). */
+static void test_valley_point(void **state)
+{
+	(void)state;
+	vsx_params p = params(VSX_SIOPEA);
+	p.k_s = 40;
+	p.k_pi = 700;
+	p.k_po = 170;
+	int nz;
+	double ref = gl_reference(&p, &nz);
+	vsx_power_result r = compute(&p);
+	assert_int_equal(nz, 8);
+	close_rel(r.p_avg, ref, 1e-10, "SioPEA 40/700/170 p_avg");
+	/* the brute-force midpoint rule agrees with the reference */
+	ref_result bf = brute(&p, 1000000);
+	close_rel(bf.p_avg, ref, fmax(1e-11, 2 * bf.bound / ref), "brute force against GL");
+	/* harmonics trajectories through the valley: each symmetry class */
+	struct { int n; double a[3], ph[3]; } c[] = {
+		{ 3, { 10, 0, 2 }, { 0, 0, 0 } },
+		{ 3, { 10, 0, 3 }, { 0, 0, 50 } },
+		{ 3, { 10, 3, 2 }, { 0, 30, -70 } },
+	};
+	for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+		p.trajectory = VSX_TRAJ_HARMONICS;
+		p.n_harm = c[i].n;
+		for (int k = 0; k < c[i].n; k++) {
+			p.harm_amp[k] = c[i].a[k];
+			p.harm_phase[k] = c[i].ph[k];
+		}
+		ref = gl_reference(&p, &nz);
+		r = compute(&p);
+		char what[80];
+		snprintf(what, sizeof what, "valley, harmonics case %zu p_avg", i);
+		close_rel(r.p_avg, ref, 1e-10, what);
+	}
+}
+
 /* k_s -> inf: q_i -> q_o and tau_i -> (I_i + I_o) q'' + G sin q +
  * (k_po + k_pi) q, the PEA with k_p = k_po + k_pi. The gap is
  * O((I_i w^2 + k_pi) |tau_s| / (k_s |tau_i|) + |tau_s'| / (k_s |q'|)),
@@ -570,6 +675,7 @@ int main(void)
 		cmocka_unit_test(test_bruteforce_harmonics),
 		cmocka_unit_test(test_law_stiffness_power_near_zero),
 		cmocka_unit_test(test_small_power_lobe_between_samples),
+		cmocka_unit_test(test_valley_point),
 		cmocka_unit_test(test_large_ks_tends_to_pea),
 		cmocka_unit_test(test_prepare_once_evaluate_many),
 		cmocka_unit_test(test_periods_and_independence),
