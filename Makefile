@@ -150,7 +150,7 @@ $(B)/fuzz/%: tests/fuzz/%.c tests/fuzz/fuzz.h $(B)/libvsxcore.a
 		$(B)/libvsxcore.a $(LDLIBS)
 
 bench: all $(B)/bench/map_bench
-	bench/map_vs_numpy.sh $(B)/vsx
+	bench/map_vs_numpy.sh $(B)/vsx $(B)/bench/map_bench
 
 # the in-process timings bench/map_vs_numpy.sh prints
 $(B)/bench/map_bench: bench/map_bench.c $(B)/libvsxcore.a

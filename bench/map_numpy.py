@@ -18,9 +18,11 @@ the grid, and writes the same table with np.savetxt.
 The plain sample mean of |P| has an O(1/N^2) error from the kinks of |P|
 (about 3e-5 relative at N = 1024, 6e-6 at 2048); choose --samples to suit.
 
-usage: map_numpy.py run OUT [--samples N] [--n POINTS] [--block K_PI_BLOCK]
+usage: map_numpy.py run OUT [--samples N] [--n POINTS] [--block K_PI_BLOCK] [--npy]
        map_numpy.py compare VSX_TABLE NUMPY_TABLE REL_TOL
-Prints 'compute_s=... savetxt_s=...' (run) or the worst deviations (compare).
+Prints 'compute_s=... save_s=...' (run) or the worst deviations (compare).
+--npy: OUT as a .npy structured array (np.save), the form `vsx map --format
+npy` writes, instead of the text table.
 """
 import sys
 import time
@@ -86,9 +88,13 @@ def compute(n, samples, block=5):
 
 def run(argv):
     out = argv[0]
-    samples, n, block = 1024, 75, 5
+    samples, n, block, npy = 1024, 75, 5, False
     i = 1
     while i < len(argv):
+        if argv[i] == "--npy":
+            npy = True
+            i += 1
+            continue
         if argv[i] == "--samples":
             samples = int(argv[i + 1])
         elif argv[i] == "--n":
@@ -101,9 +107,15 @@ def run(argv):
     t0 = time.perf_counter()
     table = compute(n, samples, block)
     t1 = time.perf_counter()
-    np.savetxt(out, table, fmt="%.17g", delimiter="\t", header=HEADER, comments="")
+    if npy:
+        rec = np.empty(len(table), dtype=[(k, "<f8") for k in HEADER.split("\t")])
+        for c, k in enumerate(HEADER.split("\t")):
+            rec[k] = table[:, c]
+        np.save(out, rec)
+    else:
+        np.savetxt(out, table, fmt="%.17g", delimiter="\t", header=HEADER, comments="")
     t2 = time.perf_counter()
-    print("compute_s=%.4f savetxt_s=%.4f total_s=%.4f samples=%d points=%d"
+    print("compute_s=%.4f save_s=%.4f total_s=%.4f samples=%d points=%d"
           % (t1 - t0, t2 - t1, t2 - t0, samples, n**3))
 
 
