@@ -28,6 +28,11 @@ void vsx_fft_antiderivative(vsx_fft *f, double omega, double *out);
 /* Magnitude of harmonic k (0 <= k <= n/2) of the kept spectrum. */
 double vsx_fft_harmonic(const vsx_fft *f, int k);
 
+/* Real Fourier coefficients of the kept spectrum, harmonics 0 .. nh - 1
+ * (nh <= n/2, no Nyquist term): x(t) = sum_k a_k cos(k w t) + b_k
+ * sin(k w t), a_0 the mean, b_0 = 0. */
+void vsx_fft_series(const vsx_fft *f, int nh, double *a, double *b);
+
 /* Set the kept spectrum from real Fourier coefficients,
  * x(t) = c0 + sum_k a_k cos(k w t) + b_k sin(k w t), k = 1..nh, and
  * write the n time samples to out. */
