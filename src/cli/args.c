@@ -65,6 +65,17 @@ static int need(const char *opt, const char *v)
 	return 0;
 }
 
+/* a repeatable option given n times before, at most max: its value
+ * there and room for one more */
+static int one_more(const char *opt, const char *v, int n, int max, const char *what)
+{
+	if (need(opt, v))
+		return CLI_USAGE;
+	if (n == max)
+		return cli_error("%s: at most %d %s", opt, max, what);
+	return 0;
+}
+
 static int unknown_option(const char *command, unsigned allowed, const char *arg)
 {
 	char hint[VSX_SUGGEST_BUF], see[80];
@@ -119,10 +130,8 @@ static int optim_option(int argc, char **argv, int *i, cli_args *a)
 	vsx_err e;
 	double pct;
 	if ((v = opt_value(argc, argv, i, "--vary"))) {
-		if (need("--vary", v))
+		if (one_more("--vary", v, a->nvary, VSX_OPTIM_MAX_KEYS, "keys can be varied"))
 			return CLI_USAGE;
-		if (a->nvary == VSX_OPTIM_MAX_KEYS)
-			return cli_error("--vary: at most %d keys can be varied", VSX_OPTIM_MAX_KEYS);
 		if (vsx_optim_axis_parse(v, &a->vary[a->nvary], &e))
 			return cli_error("--vary: %s", e.msg);
 		a->nvary++;
@@ -239,19 +248,16 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 			}
 			if ((v = opt_value(argc, argv, &i, "--axis"))) {
 				vsx_err e;
-				if (need("--axis", v))
+				if (one_more("--axis", v, a->nmore, VSX_MAP_MAX_AXES, "axes in a map"))
 					return CLI_USAGE;
-				if (a->nmore == VSX_MAP_MAX_AXES)
-					return cli_error("--axis: a map has at most %d axes", VSX_MAP_MAX_AXES);
 				if (vsx_axis_parse(v, &a->more[a->nmore], &e))
 					return cli_error("--axis: %s", e.msg);
 				a->nmore++;
 				continue;
 			}
 			if ((v = opt_value(argc, argv, &i, "--shard"))) {
-				if (need("--shard", v))
+				if (need("--shard", v) || map_shard_parse(v, &a->shard))
 					return CLI_USAGE;
-				a->shard = v;
 				continue;
 			}
 		}

@@ -10,6 +10,11 @@
 #include "vsx/preset.h"
 #include "vsx/suggest.h"
 
+/* map --shard K/N: shard k of n (n 0: none given) */
+typedef struct {
+	long k, n;
+} map_shard;
+
 /* exit statuses */
 enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
 
@@ -70,7 +75,7 @@ typedef struct {
 	int have_axis[VSX_MAP_MAX_AXES];
 	vsx_axis more[VSX_MAP_MAX_AXES]; /* map --axis, in order, after --x --y --z */
 	int nmore;
-	const char *shard;               /* map --shard K/N */
+	map_shard shard;                 /* map --shard K/N */
 	const char *outdir;
 	int threads;
 	vsx_metric metrics[VSX_MAP_MAX_VALUES]; /* --metric KEY[,KEY...] */
@@ -118,9 +123,6 @@ char *npy_put_f8(char *o, double x); /* x little-endian at o; o + 8 */
 
 /* map --shard K/N: the K-th of N contiguous blocks of the grid's rows */
 #define MAP_SHARDS_MAX 1000000000
-typedef struct {
-	long k, n;
-} map_shard;
 int map_shard_parse(const char *v, map_shard *sh);
 /* the rows of shard sh: first .. end - 1 */
 void map_shard_rows(const map_shard *sh, size_t total, size_t *first, size_t *end);

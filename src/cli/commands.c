@@ -109,9 +109,9 @@ int cmd_map(int argc, char **argv)
 	if (st)
 		return st < 0 ? CLI_OK : st;
 	vsx_axis axes[VSX_MAP_MAX_AXES];
-	map_shard sh = { 1, 1 };
+	map_shard sh = a.shard.n ? a.shard : (map_shard){ 1, 1 };
 	int n = 0;
-	if ((st = map_axes(&a, axes, &n)) || (a.shard && (st = map_shard_parse(a.shard, &sh)))) {
+	if ((st = map_axes(&a, axes, &n))) {
 		table_close(&t);
 		return st;
 	}

@@ -156,7 +156,7 @@ ok map -s topology=sipea --axis k_s:10:750:4 --axis k_pi:10:750:3 --axis freq_hz
 ok map -s topology=sipea --x k_s:10:750:4 --axis k_pi:10:750:3 --axis freq_hz:1:2:2 &&
 	{ NCHECK=$((NCHECK + 1)); cmp -s "$T/out" "$T/xyz" || fail "map --x --axis --axis differs from --x --y --z"; }
 err 2 "map: at most 6 axes (--x, --y, --z and --axis), got 7" map $G6 --axis k_p:1:2:2
-err 2 "--axis: a map has at most 6 axes" map --axis k_s:1:2:2 --axis k_s:1:2:2 --axis k_s:1:2:2 \
+err 2 "--axis: at most 6 axes in a map" map --axis k_s:1:2:2 --axis k_s:1:2:2 --axis k_s:1:2:2 \
 	--axis k_s:1:2:2 --axis k_s:1:2:2 --axis k_s:1:2:2 --axis k_s:1:2:2
 err 2 "grid: k_s given twice" map --x k_s:1:2:2 --axis k_s:3:4:2
 err 2 "--axis: grid must be KEY:FROM:TO:N" map --axis k_s:1:2

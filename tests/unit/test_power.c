@@ -503,9 +503,7 @@ static void test_valley_point(void **state)
 {
 	(void)state;
 	vsx_params p = params(VSX_SIOPEA);
-	p.k_s = 40;
-	p.k_pi = 700;
-	p.k_po = 170;
+	p.k_s = 40, p.k_pi = 700, p.k_po = 170;
 	int nz;
 	double ref = gl_reference(&p, &nz);
 	vsx_power_result r = compute(&p);
