@@ -246,7 +246,7 @@ static double exact_crossing(const exact *x, int i, double u, int kind)
 		if (v[2 + kind] == 0)
 			break;
 		double zn = z - v[kind] / v[2 + kind];
-		if (!(fabs(zn - z0) < 0.5 * h) || zn == z)
+		if (!(fabs(zn - z0) < 1e-3 * h) || zn == z) /* stay by the root found */
 			break;
 		z = zn;
 	}
