@@ -369,16 +369,25 @@ double absint(const double *A, const double *B, const double *P, int m, int sym,
 					kind[j] = kind[j - 1];
 					kind[j - 1] = kt;
 				}
-			local_poly(P, i, cp);
-			if (S) /* the stencil one sample later, for the error */
-				local_poly(P, i + 1, cq);
+			/* roots at a sample (symmetry) need no polynomial */
+			int inner = 0;
+			for (int k = 0; k < nu; k++)
+				inner |= u[k] > 0 && u[k] < 1;
+			if (inner) {
+				local_poly(P, i, cp);
+				if (S) /* the stencil one sample later, for the error */
+					local_poly(P, i + 1, cq);
+			}
 			double Fi = F_at(F, i), Fn = NAN;
 			for (int k = 0; k < nu; k++) {
 				/* from the nearer sample: u > 1/2, back from i + 1 */
 				int back = u[k] > 0.5;
-				double a = back ? 1 : 0, I = poly_int(cp, u[k]) - poly_int(cp, a);
-				if (S)
-					est += fabs(poly_int(cq, u[k] - 1) - poly_int(cq, a - 1) - I);
+				double a = back ? 1 : 0, I = 0;
+				if (u[k] > 0 && u[k] < 1) {
+					I = poly_int(cp, u[k]) - poly_int(cp, a);
+					if (S)
+						est += fabs(poly_int(cq, u[k] - 1) - poly_int(cq, a - 1) - I);
+				}
 				if (back && isnan(Fn))
 					Fn = F_at(F, i + 1);
 				crossing(&r, (back ? Fn : Fi) + h * I);
