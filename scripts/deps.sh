@@ -21,8 +21,7 @@ if [ "$kind" = test ] || [ "$kind" = bench ]; then
 	command -v python3 >/dev/null 2>&1 || need="$need python3"
 	# rsvg-convert: tests/cli/plot.sh renders vsx plot's SVG with it
 	command -v rsvg-convert >/dev/null 2>&1 || need="$need librsvg2-bin"
-fi
-if [ "$kind" = bench ]; then
+	# the .npy tests and the benchmarks load with numpy
 	/usr/bin/python3 -c 'import numpy' 2>/dev/null || need="$need python3-numpy"
 fi
 

@@ -65,6 +65,17 @@ static int need(const char *opt, const char *v)
 	return 0;
 }
 
+/* a repeatable option given n times before, at most max: its value
+ * there and room for one more */
+static int one_more(const char *opt, const char *v, int n, int max, const char *what)
+{
+	if (need(opt, v))
+		return CLI_USAGE;
+	if (n == max)
+		return cli_error("%s: at most %d %s", opt, max, what);
+	return 0;
+}
+
 static int unknown_option(const char *command, unsigned allowed, const char *arg)
 {
 	char hint[VSX_SUGGEST_BUF], see[80];
@@ -119,10 +130,8 @@ static int optim_option(int argc, char **argv, int *i, cli_args *a)
 	vsx_err e;
 	double pct;
 	if ((v = opt_value(argc, argv, i, "--vary"))) {
-		if (need("--vary", v))
+		if (one_more("--vary", v, a->nvary, VSX_OPTIM_MAX_KEYS, "keys can be varied"))
 			return CLI_USAGE;
-		if (a->nvary == VSX_OPTIM_MAX_KEYS)
-			return cli_error("--vary: at most %d keys can be varied", VSX_OPTIM_MAX_KEYS);
 		if (vsx_optim_axis_parse(v, &a->vary[a->nvary], &e))
 			return cli_error("--vary: %s", e.msg);
 		a->nvary++;
@@ -188,13 +197,20 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 		}
 		if ((allowed & OPT_FORMAT) && (v = opt_value(argc, argv, &i, "--format"))) {
 			a->have_format = 1;
+			int npy_ok = !strcmp(command, "map");
+			a->npy = !strcmp(v, "npy");
 			if (!strcmp(v, "csv"))
 				a->csv = 1;
 			else if (!strcmp(v, "tsv"))
 				a->csv = 0;
-			else
-				return cli_error("--format must be tsv or csv, got '%s'%s", v,
-						 vsx_suggest_list(v, cli_formats, 2, hint, sizeof hint));
+			else if (a->npy && !npy_ok)
+				return cli_error("%s: --format npy is for map's table alone; give tsv or csv",
+						 command);
+			else if (!a->npy)
+				return cli_error("--format must be tsv%s csv%s, got '%s'%s", npy_ok ? "," : " or",
+						 npy_ok ? " or npy" : "", v,
+						 vsx_suggest_list(v, cli_formats, npy_ok ? 3 : 2, hint,
+								  sizeof hint));
 			continue;
 		}
 		if (allowed & OPT_RANGE) {
@@ -228,6 +244,20 @@ int cli_parse(int argc, char **argv, unsigned allowed, cli_args *a)
 				if (vsx_axis_parse(v, &a->axis[hit], &e))
 					return cli_error("%s: %s", names[hit], e.msg);
 				a->have_axis[hit] = 1;
+				continue;
+			}
+			if ((v = opt_value(argc, argv, &i, "--axis"))) {
+				vsx_err e;
+				if (one_more("--axis", v, a->nmore, VSX_MAP_MAX_AXES, "axes in a map"))
+					return CLI_USAGE;
+				if (vsx_axis_parse(v, &a->more[a->nmore], &e))
+					return cli_error("--axis: %s", e.msg);
+				a->nmore++;
+				continue;
+			}
+			if ((v = opt_value(argc, argv, &i, "--shard"))) {
+				if (need("--shard", v) || map_shard_parse(v, &a->shard))
+					return CLI_USAGE;
 				continue;
 			}
 		}

@@ -10,13 +10,18 @@
 #include "vsx/preset.h"
 #include "vsx/suggest.h"
 
+/* map --shard K/N: shard k of n (n 0: none given) */
+typedef struct {
+	long k, n;
+} map_shard;
+
 /* exit statuses */
 enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
 
-/* buffered TSV/CSV writer */
+/* buffered TSV/CSV writer (npy: map's rows as binary, npymap.c) */
 typedef struct {
 	FILE *fp;
-	int csv;
+	int csv, npy;
 	int col;
 	char *buf;
 	size_t len, cap;
@@ -62,11 +67,15 @@ typedef struct {
 	const char *presets[256];   /* batch */
 	int npresets;
 	int csv, have_format;
+	int npy;                    /* map --format npy */
 	int have_from, have_to, have_points;
 	double from, to;
 	int points;
-	vsx_axis axis[VSX_MAP_MAX_AXES];
+	vsx_axis axis[VSX_MAP_MAX_AXES]; /* --x --y --z: 0 to 2 */
 	int have_axis[VSX_MAP_MAX_AXES];
+	vsx_axis more[VSX_MAP_MAX_AXES]; /* map --axis, in order, after --x --y --z */
+	int nmore;
+	map_shard shard;                 /* map --shard K/N */
 	const char *outdir;
 	int threads;
 	vsx_metric metrics[VSX_MAP_MAX_VALUES]; /* --metric KEY[,KEY...] */
@@ -105,9 +114,23 @@ void cli_warn_unused(const cli_args *a, const char *const *sets, int nsets);
 int write_report(table *t, const vsx_params *p);
 int write_bode(table *t, const vsx_params *p, double from, double to, int n);
 int write_laws(table *t, const vsx_params *p, double from, double to, int n);
-/* metrics: the value columns (nmetrics 0: p_avg_w and p_dd_w) */
+/* npy.c: a .npy (version 1.0) header for rows of n little-endian
+ * doubles named names, padded so that the data start at a multiple of
+ * NPY_ALIGN bytes; its length, 0 when it does not fit in cap */
+#define NPY_ALIGN 64
+#define NPY_HEADER_MAX 4096
+size_t npy_header(char *buf, size_t cap, const char *const *names, int n, size_t rows);
+char *npy_put_f8(char *o, double x); /* x little-endian at o; o + 8 */
+
+/* map --shard K/N: the K-th of N contiguous blocks of the grid's rows */
+#define MAP_SHARDS_MAX 1000000000
+int map_shard_parse(const char *v, map_shard *sh);
+/* the rows of shard sh: first .. end - 1 */
+void map_shard_rows(const map_shard *sh, size_t total, size_t *first, size_t *end);
+/* metrics: the value columns (nmetrics 0: p_avg_w and p_dd_w); sh:
+ * one shard (its rows; the header in shard 1), NULL: the whole grid */
 int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
-	      const vsx_metric *metrics, int nmetrics, int threads);
+	      const vsx_metric *metrics, int nmetrics, int threads, const map_shard *sh);
 
 int cmd_report(int argc, char **argv);
 int cmd_bode(int argc, char **argv);
@@ -142,7 +165,7 @@ extern const char *const cli_global_options[];
 extern const size_t cli_nglobal_options;
 extern const char *const cli_plot_kinds[];
 extern const size_t cli_nplot_kinds;
-extern const char *const cli_formats[2];        /* tsv, csv */
+extern const char *const cli_formats[3];        /* tsv, csv, npy (map alone) */
 #define CLI_NTHEMES 4
 extern const char *const cli_themes[CLI_NTHEMES]; /* the explorer's --theme */
 extern const char *const cli_stiffness_keys[4]; /* plot --key */
@@ -150,6 +173,8 @@ extern const char *const cli_stiffness_keys[4]; /* plot --key */
  * order; returns their count */
 int cli_plot_metrics(const char *names[], int cap);
 const cli_command *cli_command_find(const char *name);
+/* map's axis k: --x, --y, --z (k 0 to 2), else --axis */
+const char *cli_axis_option(int k);
 void cli_command_offer(vsx_suggest *s); /* the command names to s */
 /* " (did you mean ...?)" or "": among the commands, the options of
  * OPT_ flags allowed, vsx's own options */

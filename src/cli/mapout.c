@@ -1,6 +1,7 @@
-/* vsx map's table: formatter threads turn chunks of rows into text
- * while the calling thread writes the finished chunks in order, so the
- * writing overlaps the formatting. */
+/* vsx map's table, a block of points at a time (memory does not grow
+ * with the grid): formatter threads turn chunks of a block's rows into
+ * text while the calling thread writes the finished chunks in order, so
+ * the writing overlaps the formatting. */
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
@@ -12,13 +13,15 @@
 #include "vsx/num.h"
 
 #define CHUNK 8192 /* rows */
+#define BLOCK ((size_t)1 << 19) /* points computed at once */
 #define MAX_THREADS 64
 #define RING (2 * MAX_THREADS) /* chunks formatted ahead of the writer */
 
-/* formatted values of one axis, each computed once */
+/* the values of one axis and their text, each computed once */
 typedef struct {
 	char (*s)[VSX_NUM_BUF];
 	unsigned char *len;
+	double *v;
 } axis_text;
 
 typedef struct {
@@ -31,6 +34,7 @@ typedef struct {
 	const vsx_map *m;
 	const axis_text *at;
 	char sep;
+	int npy; /* rows of little-endian doubles, not text */
 	size_t nchunks, next, written;
 	int nslots;
 	slot s[RING];
@@ -42,10 +46,13 @@ static int axis_text_init(axis_text *at, const vsx_axis *a)
 {
 	at->s = malloc(sizeof at->s[0] * (size_t)a->n);
 	at->len = malloc((size_t)a->n);
-	if (!at->s || !at->len)
+	at->v = malloc(sizeof at->v[0] * (size_t)a->n);
+	if (!at->s || !at->len || !at->v)
 		return -1;
-	for (int i = 0; i < a->n; i++)
-		at->len[i] = (unsigned char)vsx_fmt_double(at->s[i], vsx_axis_value(a, i));
+	for (int i = 0; i < a->n; i++) {
+		at->v[i] = vsx_axis_value(a, i);
+		at->len[i] = (unsigned char)vsx_fmt_double(at->s[i], at->v[i]);
+	}
 	return 0;
 }
 
@@ -60,7 +67,7 @@ static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 	int last_len[VSX_MAP_MAX_VALUES];
 	for (int v = 0; v < nv; v++)
 		last[v] = NAN, last_len[v] = 0;
-	size_t rest = g0;
+	size_t rest = m->first + g0;
 	for (int a = na - 1; a >= 0; a--) {
 		idx[a] = (int)(rest % (size_t)m->axis[a].n);
 		rest /= (size_t)m->axis[a].n;
@@ -69,6 +76,13 @@ static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 		if (g > g0) /* the next grid point: the last axis fastest */
 			for (int a = na - 1; a >= 0 && ++idx[a] == m->axis[a].n; a--)
 				idx[a] = 0;
+		if (p->npy) {
+			for (int a = 0; a < na; a++)
+				o = npy_put_f8(o, p->at[a].v[idx[a]]);
+			for (int v = 0; v < nv; v++)
+				o = npy_put_f8(o, m->val[v][g]);
+			continue;
+		}
 		for (int a = 0; a < na; a++) {
 			memcpy(o, p->at[a].s[idx[a]], p->at[a].len[idx[a]]);
 			o += p->at[a].len[idx[a]];
@@ -122,6 +136,7 @@ static int write_rows(table *t, const vsx_map *m, const axis_text *at, int threa
 	p.m = m;
 	p.at = at;
 	p.sep = t->csv ? ',' : '\t';
+	p.npy = t->npy;
 	p.nchunks = (m->npoints + CHUNK - 1) / CHUNK;
 	p.nslots = 2 * threads;
 	if ((size_t)p.nslots > p.nchunks)
@@ -171,10 +186,36 @@ out:
 	return st;
 }
 
-int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
-	      const vsx_metric *metrics, int nmetrics, int threads)
+int map_shard_parse(const char *v, map_shard *sh)
 {
-	vsx_map m;
+	char *slash = strchr(v, '/');
+	long k, n;
+	char kbuf[32];
+	if (!slash || (size_t)(slash - v) >= sizeof kbuf)
+		return cli_error("map: --shard must be K/N (shard K of N, 1 <= K <= N), got '%s'", v);
+	memcpy(kbuf, v, (size_t)(slash - v));
+	kbuf[slash - v] = '\0';
+	if (vsx_parse_int(kbuf, &k) || vsx_parse_int(slash + 1, &n) || n < 1 || n > MAP_SHARDS_MAX ||
+	    k < 1 || k > n)
+		return cli_error("map: --shard must be K/N with 1 <= K <= N <= %d, got '%s'",
+				 MAP_SHARDS_MAX, v);
+	sh->k = k;
+	sh->n = n;
+	return CLI_OK;
+}
+
+void map_shard_rows(const map_shard *sh, size_t total, size_t *first, size_t *end)
+{
+	/* floor(i total / n) without overflow: total = q n + r, r < n */
+	size_t n = (size_t)sh->n, q = total / n, r = total % n;
+	size_t i0 = (size_t)sh->k - 1, i1 = (size_t)sh->k;
+	*first = i0 * q + i0 * r / n;
+	*end = i1 * q + i1 * r / n;
+}
+
+int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
+	      const vsx_metric *metrics, int nmetrics, int threads, const map_shard *sh)
+{
 	vsx_err e;
 	vsx_map_value vals[VSX_MAP_MAX_VALUES] = { { VSX_MET_P_AVG, 0 }, { VSX_MET_P_DD, 0 } };
 	int nv = 2;
@@ -183,8 +224,11 @@ int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
 		for (int k = 0; k < nv; k++)
 			vals[k] = (vsx_map_value){ metrics[k], 0 };
 	}
-	if (vsx_map_run_values(&m, p, axes, naxes, vals, nv, threads, NULL, NULL, &e))
+	if (vsx_map_check(p, axes, naxes, &e))
 		return cli_error("map: %s", e.msg);
+	map_shard whole = { 1, 1 };
+	size_t g0, g1;
+	map_shard_rows(sh ? sh : &whole, vsx_map_total(axes, naxes), &g0, &g1);
 	if (threads <= 0) {
 		long cpus = sysconf(_SC_NPROCESSORS_ONLN);
 		threads = cpus > 0 ? (int)cpus : 1;
@@ -198,17 +242,37 @@ int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
 			st = cli_error("map: out of memory");
 			goto out;
 		}
+	const char *names[VSX_MAP_MAX_AXES + VSX_MAP_MAX_VALUES];
 	for (int a = 0; a < naxes; a++)
-		table_str(t, axes[a].key->name);
+		names[a] = axes[a].key->name;
 	for (int v = 0; v < nv; v++)
-		table_str(t, vsx_metric_table[vals[v].metric].key);
-	table_end_row(t);
-	st = write_rows(t, &m, at, threads);
+		names[naxes + v] = vsx_metric_table[vals[v].metric].key;
+	if (t->npy) { /* every shard a .npy file of its rows */
+		char head[NPY_HEADER_MAX];
+		size_t n = npy_header(head, sizeof head, names, naxes + nv, g1 - g0);
+		if (!n) {
+			st = cli_error("map: the .npy header is too long");
+			goto out;
+		}
+		table_write(t, head, n);
+	} else if (!sh || sh->k == 1) {
+		table_header(t, names, naxes + nv);
+	}
+	for (size_t b = g0; b < g1 && st == CLI_OK && !t->failed; b += BLOCK) {
+		vsx_map m;
+		size_t n = g1 - b < BLOCK ? g1 - b : BLOCK;
+		if (vsx_map_run_block(&m, p, axes, naxes, vals, nv, b, n, threads, NULL, NULL, &e)) {
+			st = cli_error("map: %s", e.msg);
+			break;
+		}
+		st = write_rows(t, &m, at, threads);
+		vsx_map_free(&m);
+	}
 out:
 	for (int a = 0; a < naxes; a++) {
 		free(at[a].s);
 		free(at[a].len);
+		free(at[a].v);
 	}
-	vsx_map_free(&m);
 	return st;
 }
