@@ -32,11 +32,51 @@ if [ "${VSX_TESTS:-all}" = unit ]; then
 	[ "$fail" -eq 0 ]
 	exit
 fi
-for t in tests/cli/*.sh tests/tui/*.sh; do
-	[ -e "$t" ] || continue
+# the command-line tests two at a time (no terminal, each in its own
+# temporary directory), reported in order; the explorer's one at a time
+# (their tmux sessions wait on the screen)
+start() {
+	log="$B/test-logs/$(echo "$1" | tr / _).log"
+	date +%s >"$log.t0"
+	(
+		sh "$2" "$B/vsx" >"$log" 2>&1
+		echo $? >"$log.rc"
+	) &
+}
+report() {
+	log="$B/test-logs/$(echo "$1" | tr / _).log"
+	secs=$(($(date -r "$log.rc" +%s) - $(cat "$log.t0")))
+	if [ "$(cat "$log.rc")" = 0 ]; then
+		pass=$((pass + 1))
+		echo "ok   $1 ($secs s)"
+	else
+		fail=$((fail + 1))
+		failed="$failed $1"
+		echo "FAIL $1 ($secs s)"
+		sed 's/^/    /' "$log" | tail -40
+	fi
+	rm -f "$log.rc" "$log.t0"
+}
+set -- tests/cli/*.sh
+while [ $# -gt 0 ]; do
+	[ -e "$1" ] || break
 	# lib.sh, run by itself, tests its own helpers
-	dir=$(basename "$(dirname "$t")")
-	run "$dir/$(basename "$t" .sh)" sh "$t" "$B/vsx"
+	a=cli/$(basename "$1" .sh)
+	start "$a" "$1"
+	shift
+	b=""
+	if [ $# -gt 0 ]; then
+		b=cli/$(basename "$1" .sh)
+		start "$b" "$1"
+		shift
+	fi
+	wait
+	report "$a"
+	[ -z "$b" ] || report "$b"
+done
+for t in tests/tui/*.sh; do
+	[ -e "$t" ] || continue
+	run "tui/$(basename "$t" .sh)" sh "$t" "$B/vsx"
 done
 if [ -f man/vsx.1 ]; then
 	run man-lint sh -c 'out=$(mandoc -Tlint -W warning man/vsx.1 2>&1); echo "$out"; [ -z "$out" ]'

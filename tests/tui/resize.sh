@@ -119,7 +119,7 @@ see_re b "4: the amplitude slider selected" '^> amp_deg '
 keys b "$@"
 slider_is b "200 x Right on amp_deg over the map: 45" amp_deg "45 deg"
 NCHECK=$((NCHECK + 1))
-poll b 10 lacks "computing" || { fail "the map after the burst: still computing after 10 s"; dump; }
+poll b 10 lacks "computing the map" || { fail "the map after the burst: still computing after 10 s"; dump; }
 see b "the map after the burst: its title" "over frequency and k_s"
 keys b q
 exited b "q" 0
@@ -131,7 +131,7 @@ start m 80x24 $U $X
 wait_for m "tau_rms"
 keys m 4
 see m "4: the map" "over frequency and k_s"
-poll m 10 lacks "computing"
+poll m 10 lacks "computing the map"
 i=0
 while [ $i -lt 6 ]; do
 	i=$((i + 1))
@@ -139,7 +139,7 @@ while [ $i -lt 6 ]; do
 	if [ $((i % 2)) -eq 1 ]; then want="gravity off"; else want="gravity on "; fi
 	wait_for m "$want"
 	NCHECK=$((NCHECK + 1))
-	if ! poll m 3 lacks "computing"; then
+	if ! poll m 3 lacks "computing the map"; then
 		fail "g #$i over the map pane: still 'computing' 3 s later (the map is not redrawn when done)"
 		dump
 		break
