@@ -32,47 +32,48 @@ if [ "${VSX_TESTS:-all}" = unit ]; then
 	[ "$fail" -eq 0 ]
 	exit
 fi
-# the command-line tests two at a time (no terminal, each in its own
-# temporary directory), reported in order; the explorer's one at a time
-# (their tmux sessions wait on the screen)
-start() {
-	log="$B/test-logs/$(echo "$1" | tr / _).log"
-	date +%s >"$log.t0"
-	(
-		sh "$2" "$B/vsx" >"$log" 2>&1
+# the command-line tests in two lanes at once (no terminal, each in its
+# own temporary directory; the largest files, the longest tests, dealt
+# out in turn), reported in order; the explorer's one at a time (their
+# tmux sessions wait on the screen)
+logof() { echo "$B/test-logs/$(echo "cli/$(basename "$1" .sh)" | tr / _).log"; }
+lane() {
+	for t in "$@"; do
+		log=$(logof "$t")
+		date +%s >"$log.t0"
+		sh "$t" "$B/vsx" >"$log" 2>&1
 		echo $? >"$log.rc"
-	) &
+	done
 }
 report() {
-	log="$B/test-logs/$(echo "$1" | tr / _).log"
-	secs=$(($(date -r "$log.rc" +%s) - $(cat "$log.t0")))
+	log=$(logof "$1")
+	name=cli/$(basename "$1" .sh)
+	[ -f "$log.rc" ] || echo 1 >"$log.rc"
+	secs=$(($(date -r "$log.rc" +%s) - $(cat "$log.t0" 2>/dev/null || date +%s)))
 	if [ "$(cat "$log.rc")" = 0 ]; then
 		pass=$((pass + 1))
-		echo "ok   $1 ($secs s)"
+		echo "ok   $name ($secs s)"
 	else
 		fail=$((fail + 1))
-		failed="$failed $1"
-		echo "FAIL $1 ($secs s)"
+		failed="$failed $name"
+		echo "FAIL $name ($secs s)"
 		sed 's/^/    /' "$log" | tail -40
 	fi
 	rm -f "$log.rc" "$log.t0"
 }
-set -- tests/cli/*.sh
-while [ $# -gt 0 ]; do
-	[ -e "$1" ] || break
-	# lib.sh, run by itself, tests its own helpers
-	a=cli/$(basename "$1" .sh)
-	start "$a" "$1"
-	shift
-	b=""
-	if [ $# -gt 0 ]; then
-		b=cli/$(basename "$1" .sh)
-		start "$b" "$1"
-		shift
-	fi
-	wait
-	report "$a"
-	[ -z "$b" ] || report "$b"
+one="" two="" k=0
+for t in $(ls -S tests/cli/*.sh 2>/dev/null); do
+	if [ $((k % 2)) = 0 ]; then one="$one $t"; else two="$two $t"; fi
+	k=$((k + 1))
+done
+# shellcheck disable=SC2086 # the lists are words
+lane $one &
+# shellcheck disable=SC2086
+lane $two &
+wait
+for t in tests/cli/*.sh; do
+	[ -e "$t" ] || continue
+	report "$t" # lib.sh, run by itself, tests its own helpers
 done
 for t in tests/tui/*.sh; do
 	[ -e "$t" ] || continue
