@@ -6,20 +6,25 @@ set -u
 pass=0
 fail=0
 failed=""
+# verdict NAME STATUS SECONDS LOG: counts and prints one test's result
+verdict() {
+	if [ "$2" = 0 ]; then
+		pass=$((pass + 1))
+		echo "ok   $1 ($3 s)"
+	else
+		fail=$((fail + 1))
+		failed="$failed $1"
+		echo "FAIL $1 ($3 s)"
+		sed 's/^/    /' "$4" | tail -40
+	fi
+}
 run() {
 	name=$1
 	shift
 	log="$B/test-logs/$(echo "$name" | tr / _).log"
 	t0=$(date +%s)
-	if "$@" >"$log" 2>&1; then
-		pass=$((pass + 1))
-		echo "ok   $name ($(($(date +%s) - t0)) s)"
-	else
-		fail=$((fail + 1))
-		failed="$failed $name"
-		echo "FAIL $name ($(($(date +%s) - t0)) s)"
-		sed 's/^/    /' "$log" | tail -40
-	fi
+	"$@" >"$log" 2>&1
+	verdict "$name" $? $(($(date +%s) - t0)) "$log"
 }
 B=${B:-build}
 mkdir -p "$B/test-logs"
@@ -50,15 +55,7 @@ report() {
 	name=cli/$(basename "$1" .sh)
 	[ -f "$log.rc" ] || echo 1 >"$log.rc"
 	secs=$(($(date -r "$log.rc" +%s) - $(cat "$log.t0" 2>/dev/null || date +%s)))
-	if [ "$(cat "$log.rc")" = 0 ]; then
-		pass=$((pass + 1))
-		echo "ok   $name ($secs s)"
-	else
-		fail=$((fail + 1))
-		failed="$failed $name"
-		echo "FAIL $name ($secs s)"
-		sed 's/^/    /' "$log" | tail -40
-	fi
+	verdict "$name" "$(cat "$log.rc")" "$secs" "$log"
 	rm -f "$log.rc" "$log.t0"
 }
 one="" two="" k=0
