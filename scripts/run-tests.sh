@@ -39,9 +39,12 @@ if [ "${VSX_TESTS:-all}" = unit ]; then
 fi
 # the command-line tests in two lanes at once (no terminal, each in its
 # own temporary directory; the largest files, the longest tests, dealt
-# out in turn), reported in order; the explorer's one at a time (their
-# tmux sessions wait on the screen)
-logof() { echo "$B/test-logs/$(echo "cli/$(basename "$1" .sh)" | tr / _).log"; }
+# out in turn) and beside them the explorer's, one after the other in a
+# third lane (their tmux sessions mostly wait on the screen); all
+# reported in order
+# name FILE: tests/cli/x.sh -> cli/x
+name() { n=${1%.sh}; echo "${n#tests/}"; }
+logof() { echo "$B/test-logs/$(name "$1" | tr / _).log"; }
 lane() {
 	for t in "$@"; do
 		log=$(logof "$t")
@@ -52,10 +55,9 @@ lane() {
 }
 report() {
 	log=$(logof "$1")
-	name=cli/$(basename "$1" .sh)
 	[ -f "$log.rc" ] || echo 1 >"$log.rc"
 	secs=$(($(date -r "$log.rc" +%s) - $(cat "$log.t0" 2>/dev/null || date +%s)))
-	verdict "$name" "$(cat "$log.rc")" "$secs" "$log"
+	verdict "$(name "$1")" "$(cat "$log.rc")" "$secs" "$log"
 	rm -f "$log.rc" "$log.t0"
 }
 one="" two="" k=0
@@ -63,18 +65,17 @@ for t in $(ls -S tests/cli/*.sh 2>/dev/null); do
 	if [ $((k % 2)) = 0 ]; then one="$one $t"; else two="$two $t"; fi
 	k=$((k + 1))
 done
+tui=$(ls tests/tui/*.sh 2>/dev/null)
 # shellcheck disable=SC2086 # the lists are words
 lane $one &
 # shellcheck disable=SC2086
 lane $two &
+# shellcheck disable=SC2086
+lane $tui &
 wait
-for t in tests/cli/*.sh; do
+for t in tests/cli/*.sh tests/tui/*.sh; do
 	[ -e "$t" ] || continue
 	report "$t" # lib.sh, run by itself, tests its own helpers
-done
-for t in tests/tui/*.sh; do
-	[ -e "$t" ] || continue
-	run "tui/$(basename "$t" .sh)" sh "$t" "$B/vsx"
 done
 if [ -f man/vsx.1 ]; then
 	run man-lint sh -c 'out=$(mandoc -Tlint -W warning man/vsx.1 2>&1); echo "$out"; [ -z "$out" ]'
