@@ -229,10 +229,13 @@ void cursor_line(const app *a, char *out, size_t len)
 	if (!axis_of(a, a->pane, &ax))
 		return;
 	reads_at(a, a->pane, a->cursor, &x, &r);
-	snprintf(it[0], sizeof it[0], "cursor %s %.4g %s:", ax.name, x, ax.unit);
-	for (int i = 0; i < r.n; i++) /* rounding's 1e-15 shown as the 0 it is */
-		snprintf(it[i + 1], sizeof it[0], "%s %.4g %s", r.name[i],
-			 fabs(r.v[i]) < 1e-9 ? 0.0 : r.v[i], r.unit[i]);
+	char num[32];
+	readout_num(num, sizeof num, x);
+	snprintf(it[0], sizeof it[0], "cursor %s %s %s:", ax.name, num, ax.unit);
+	for (int i = 0; i < r.n; i++) { /* rounding's 1e-15 shown as the 0 it is */
+		readout_num(num, sizeof num, fabs(r.v[i]) < 1e-9 ? 0.0 : r.v[i]);
+		snprintf(it[i + 1], sizeof it[0], "%s %s %s", r.name[i], num, r.unit[i]);
+	}
 	readout_fit(out, len, a->cols, it, r.n + 1);
 }
 

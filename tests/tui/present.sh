@@ -16,7 +16,7 @@ X=xterm-256color
 rep() { # KEY ARGS...: vsx report's KEY to 4 digits, as the cursor line shows it
 	k=$1
 	shift
-	"$VSX" report "$@" | awk -F '\t' -v k="$k" '$1 == k { printf "%.4g", $2 }'
+	"$VSX" report "$@" | awk -F '\t' -v k="$k" '$1 == k { printf "%#.4g", $2 }'
 }
 
 start z 80x24 $U $X
