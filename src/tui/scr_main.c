@@ -142,6 +142,16 @@ static void draw_readout(const app *a, const layout *l)
 	}
 }
 
+/* join: appends " | " and part to s, as far as cols allows; nothing
+ * where fewer than 4 of part's characters would show (no bare "|") */
+static void join(char *s, size_t len, int cols, const char *part)
+{
+	size_t n = strlen(s), sep = n ? 3 : 0;
+	if (!part[0] || n + sep + 4 > (size_t)cols)
+		return;
+	snprintf(s + n, len - n, "%s%s", sep ? " | " : "", part);
+}
+
 /* below 80x24: the slider, the longest note on what is hidden that
  * fits whole, then what the last key did */
 static void small_hint(char *s, size_t len, int cols, const char *val, const char *status)
@@ -149,13 +159,15 @@ static void small_hint(char *s, size_t len, int cols, const char *val, const cha
 	static const char *const hint[] = {
 		"small terminal: sliders and diagram hidden (80x24 shows them)",
 		"small terminal: sliders and diagram hidden", "small terminal: sliders hidden", "" };
-	size_t i = 0, after = status[0] ? strlen(status) + 3 : 0;
-	while (hint[i][0] && strlen(val) + strlen(hint[i]) + after > (size_t)cols)
+	size_t i = 0, sep = val[0] ? 3 : 0, after = status[0] ? strlen(status) + 3 : 0;
+	while (hint[i][0] && strlen(val) + sep + strlen(hint[i]) + after > (size_t)cols)
 		i++;
 	if (!hint[i][0]) /* the status does not fit beside any: it comes last, cut */
-		for (i = 0; hint[i][0] && strlen(val) + strlen(hint[i]) > (size_t)cols;)
+		for (i = 0; hint[i][0] && strlen(val) + sep + strlen(hint[i]) > (size_t)cols;)
 			i++;
-	snprintf(s, len, "%s%s%s%s", val, hint[i], hint[i][0] && status[0] ? " | " : "", status);
+	snprintf(s, len, "%s", val);
+	join(s, len, cols, hint[i]);
+	join(s, len, cols, status);
 }
 
 static void draw_status(const app *a, const layout *l)
@@ -170,14 +182,18 @@ static void draw_status(const app *a, const layout *l)
 	char val[96] = "", v[64];
 	if (a->nsliders > 0 && a->sel >= 0) {
 		fmt_val(v, sizeof v, app_get(a, a->sel), a->sliders[a->sel].pi->unit);
-		snprintf(val, sizeof val, "%s = %s | ", a->sliders[a->sel].pi->name, v);
+		snprintf(val, sizeof val, "%s = %s", a->sliders[a->sel].pi->name, v);
 	}
-	if (a->zoom) /* first, so that a narrow screen still says it */
-		snprintf(s, sizeof s, "zoom (z returns) | %s%s", val, a->status);
-	else if (!l->left && val[0])
+	s[0] = '\0';
+	if (a->zoom) { /* first, so that a narrow screen still says it */
+		snprintf(s, sizeof s, "zoom (z returns)");
+		join(s, sizeof s, a->cols, val);
+		join(s, sizeof s, a->cols, a->status);
+	} else if (!l->left && val[0]) {
 		small_hint(s, sizeof s, a->cols, val, a->status);
-	else
+	} else {
 		snprintf(s, sizeof s, "%s", a->status);
+	}
 	blit_text(a, row, 0, a->cols, s, 0, 0);
 }
 

@@ -161,4 +161,15 @@ PARTIAL=
 keys h q
 exited h "q" 0
 
+# 40x20: too narrow for the note and the status whole: never a bare "|"
+# at the end; z puts "zoom" first
+start n 40x20 C.UTF-8 xterm-256color
+wait_for n "f_n"
+keys n Down
+status_is n "40x20, Down: the slider and what Up/Down selected" '^freq_hz = 2\.5 Hz \| freq_hz selected *$'
+keys n z
+status_is n "40x20, z: zoom, the slider, no bare |" '^zoom \(z returns\) \| freq_hz = 2\.5 Hz( \| zoom on)? *$'
+keys n q
+exited n "q" 0
+
 finish
