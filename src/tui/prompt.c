@@ -66,7 +66,7 @@ static int save(app *a)
 		return TUI_HANDLED;
 	}
 	vsx_err e;
-	char desc[200], label[64];
+	char desc[320], label[64]; /* name (PRESET_NAME_MAX), label and the words */
 	readout_state(&a->s.p, label, sizeof label);
 	snprintf(desc, sizeof desc, "%s: %s, saved from the vsx explorer", name, label);
 	if (vsx_preset_check(&a->s.p, desc, &e)) {
