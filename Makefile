@@ -21,7 +21,9 @@ endif
 CFLAGS ?= -O2 -g
 ALL_CPPFLAGS = -D_DEFAULT_SOURCE -Iinclude -DVSX_VERSION='"$(VERSION)"' \
 	-DVSX_DATADIR='"$(DATADIR)"' $(CPPFLAGS)
-ALL_CFLAGS = -std=c11 $(WARN) -pthread $(CFLAGS)
+# -ffp-contract=off: no fused multiply-add where the vector paths (AVX2,
+# AVX-512) could use one, so that every path gives the same bits
+ALL_CFLAGS = -std=c11 $(WARN) -pthread -ffp-contract=off $(CFLAGS)
 # cc_flag FLAG: FLAG if $(CC) takes it, else nothing
 cc_flag = $(shell $(CC) $(1) -Werror -c -x c /dev/null -o /dev/null >/dev/null 2>&1 && echo $(1))
 CORE_PKGS = fftw3 inih nlopt

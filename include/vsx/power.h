@@ -53,6 +53,15 @@ void vsx_power_model_from_params(const vsx_params *p, vsx_power_model *m);
 /* scratch: caller-owned, vsx_power_scratch_len(w) doubles; w is only read, so
  * threads can share one prepared w with a scratch each. */
 double vsx_power_avg(const vsx_power *w, const vsx_power_model *m, double *scratch);
+/* vsx_power_avg of m[0 .. count - 1] into out, several at once in vector
+ * lanes: the same values */
+void vsx_power_avg_many(const vsx_power *w, const vsx_power_model *m, int count,
+			double *scratch, double *out);
+/* The widest vector instructions the evaluations use: 0 baseline x86-64
+ * (SSE2), 1 AVX2, 2 AVX-512F; max < 0 or above what the processor runs:
+ * the widest it runs (the default). Returns the level set; every level
+ * gives the same values. */
+int vsx_power_simd(int max);
 void vsx_power_eval(const vsx_power *w, const vsx_power_model *m, double *scratch,
 		    vsx_power_result *r);
 

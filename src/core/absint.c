@@ -288,11 +288,10 @@ static void exact_init(exact *x, const absint_series *S, const double *P, int m,
 /* Each root's F from the local polynomial of P is off by about as
  * much as it differs from that of the stencil one sample later, and
  * the sum of the antiderivatives by their rounding: where those
- * differences, EXACT_FACTOR times, and the rounding exceed EXACT_TOL of
+ * differences, EXACT_FACTOR times, and the rounding exceed ABS_EXACT_TOL of
  * the total, the roots are placed on the factors' series and P
  * integrated on its own instead. */
 #define EXACT_FACTOR 4
-#define EXACT_TOL 1e-11
 
 /* slope sign of an odd-about-the-sample factor against its next sample:
  * a root inside the segment when they differ */
@@ -401,7 +400,7 @@ double absint(const double *A, const double *B, const double *P, int m, int sym,
 		}
 	double total = runs_total(&r, sym, Fend);
 	double err = EXACT_FACTOR * h * est + 2 * DBL_EPSILON * F->scale;
-	if (S && nroot <= cap && err > EXACT_TOL * total) {
+	if (S && nroot <= cap && err > ABS_EXACT_TOL * total) {
 		exact x;
 		exact_init(&x, S, P, m, sym, h, work);
 		runs e = { 0, 0, 0, 0 };

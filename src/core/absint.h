@@ -30,6 +30,10 @@ typedef struct {
 	vsx_fft *fft; /* of the period's n samples: P's own series */
 } absint_series;
 
+/* where the sum's estimated error exceeds this share of it, absint
+ * integrates on the series */
+#define ABS_EXACT_TOL 1e-11
+
 /* work absint needs with series: doubles, for n samples a period */
 #define ABS_WORK(n) (8 * (n) + 64)
 

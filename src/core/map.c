@@ -185,10 +185,16 @@ typedef struct {
 	int peaks;          /* a peak is asked for */
 } job;
 
+/* points whose p_avg is computed together (vsx_power_avg_many) */
+#define BATCH 64
+
 typedef struct {
 	job *j;
 	vsx_power *w;
 	double *scratch;
+	vsx_power_model pm[BATCH]; /* of the points waiting for their p_avg */
+	size_t pk;                 /* the first one's index in val */
+	int npm;
 	vsx_traj *traj;
 	size_t current;    /* the combination prepared; SIZE_MAX: none */
 	double pdd;        /* of the current combination */
@@ -244,6 +250,12 @@ static int make_runs(job *j)
 	return 0;
 }
 
+/* a value computed for a batch of points at once */
+static int batched(const vsx_map_value *v)
+{
+	return v->metric == VSX_MET_P_AVG && !v->direct;
+}
+
 /* one value at one point: the drive's from r (the springs) or wk->dd
  * (the direct drive), the paper's from the power module */
 static double value_at(const worker *wk, const vsx_map_value *v, const vsx_power_model *pm,
@@ -257,8 +269,6 @@ static double value_at(const worker *wk, const vsx_map_value *v, const vsx_power
 	}
 	if (k == VSX_MET_P_DD || (k == VSX_MET_P_AVG && v->direct))
 		return pdd;
-	if (k == VSX_MET_P_AVG)
-		return vsx_power_avg(wk->w, pm, wk->scratch);
 	if (v->direct)
 		return NAN; /* the direct drive's peak power: not kept */
 	vsx_power_result pr;
@@ -280,8 +290,24 @@ static void prepare(worker *wk, const vsx_params *p, size_t combo)
 	wk->current = combo;
 }
 
-/* grid point idx into val[][k]; fresh: the direct drive is computed
- * anew */
+/* the p_avg of the points waiting into their columns */
+static void flush(worker *wk)
+{
+	vsx_map *m = wk->j->m;
+	double *first = NULL;
+	for (int v = 0; v < m->nvalues && wk->npm; v++) {
+		if (!batched(&m->value[v]))
+			continue;
+		if (first)
+			memcpy(m->val[v] + wk->pk, first, sizeof(double) * (size_t)wk->npm);
+		else
+			vsx_power_avg_many(wk->w, wk->pm, wk->npm, wk->scratch, first = m->val[v] + wk->pk);
+	}
+	wk->npm = 0;
+}
+
+/* grid point idx into val[][k], its p_avg by the batch; fresh: the
+ * direct drive is computed anew */
 static void run_point(worker *wk, vsx_params *p, const int *idx, size_t k, int fresh)
 {
 	job *j = wk->j;
@@ -289,15 +315,21 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, size_t k, int f
 	for (int a = 0; a < m->naxes; a++)
 		vsx_param_put_double(p, m->axis[a].key, j->values[a][idx[a]]);
 	size_t combo = combo_of(j, idx);
+	if (combo != wk->current || wk->npm == BATCH || (wk->npm && wk->pk + (size_t)wk->npm != k))
+		flush(wk);
 	if (combo != wk->current) {
 		prepare(wk, p, combo);
 		fresh = 1;
 	}
+	if (!wk->npm)
+		wk->pk = k;
 	vsx_power_model pm;
 	vsx_power_model_from_params(p, &pm);
+	wk->pm[wk->npm++] = pm;
 	vsx_drive dr;
 	vsx_drive_result r;
-	vsx_drive_from_params(p, &dr);
+	if (j->need_drive || j->need_dd_drive)
+		vsx_drive_from_params(p, &dr);
 	void (*eval)(const vsx_power *, const vsx_power_model *, const vsx_drive *, double *,
 		     vsx_drive_result *) = j->peaks ? vsx_drive_eval_model : vsx_drive_eval_means;
 	if (j->need_drive)
@@ -309,7 +341,8 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, size_t k, int f
 		wk->dd.p_dd_elec = wk->dd.p_elec;
 	}
 	for (int v = 0; v < m->nvalues; v++)
-		m->val[v][k] = value_at(wk, &m->value[v], &pm, &r, wk->pdd);
+		if (!batched(&m->value[v]))
+			m->val[v][k] = value_at(wk, &m->value[v], &pm, &r, wk->pdd);
 }
 
 /* the points task * chunk ... of the block's runs in their order */
@@ -338,6 +371,7 @@ static void run_task(worker *wk, size_t task)
 			run_point(wk, &p, idx, ru->o * j->suffix + s - m->first, pos == p0);
 		}
 	}
+	flush(wk);
 }
 
 static void *work(void *arg)

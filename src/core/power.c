@@ -278,8 +278,9 @@ void vsx_power_coefficients(const vsx_power_model *m, double c[4], double d[2])
 	d[1] = m->inv_ks;
 }
 
-static void samples(const vsx_power *w, const double c[4], const double d[2],
-		    double *restrict A, double *restrict B, double *restrict P)
+/* the samples of the factors tau_i (A) and q_i' (B), padded */
+static void factors(const vsx_power *w, const double c[4], const double d[2],
+		    double *restrict A, double *restrict B)
 {
 	const double *restrict q0 = w->x[Q0], *restrict q1 = w->x[Q1], *restrict q2 = w->x[Q2];
 	const double *restrict t0 = w->x[T0], *restrict t1 = w->x[T1], *restrict t2 = w->x[T2];
@@ -288,10 +289,18 @@ static void samples(const vsx_power *w, const double c[4], const double d[2],
 	for (int i = 0; i <= last; i++) {
 		A[i] = c0 * q2[i] + c1 * t2[i] + c2 * t0[i] + c3 * q0[i];
 		B[i] = d0 * q1[i] + d1 * t1[i];
-		P[i] = A[i] * B[i];
 	}
 	absint_pad(A, m, w->sym, 'A');
 	absint_pad(B, m, w->sym, 'B');
+}
+
+/* P = A B at the samples, padded */
+static void product(const vsx_power *w, const double *restrict A, const double *restrict B,
+		    double *restrict P)
+{
+	int m = w->n / w->sym, last = w->sym == SYM_QUARTER ? m : m - 1;
+	for (int i = 0; i <= last; i++)
+		P[i] = A[i] * B[i];
 	absint_pad(P, m, w->sym, 'P');
 }
 
@@ -318,17 +327,51 @@ static void weights(const vsx_power *w, const double c[4], const double d[2], ab
 	}
 }
 
-double vsx_power_avg(const vsx_power *w, const vsx_power_model *m, double *scratch)
+/* absint over the samples of one point */
+static double avg_one(const vsx_power *w, const double c[4], const double d[2], double *scratch)
 {
-	double c[4], d[2], *A, *B, *P, *work;
+	double *A, *B, *P, *work;
 	long long *f;
 	absint_F F;
 	absint_series S;
-	vsx_power_coefficients(m, c, d);
 	layout(w, scratch, &A, &B, &P, &f, &work);
-	samples(w, c, d, A, B, P);
+	factors(w, c, d, A, B);
+	product(w, A, B, P);
 	weights(w, c, d, &F, &S);
 	return absint(A, B, P, w->n / w->sym, w->sym, w->T / w->n, &F, &S, f, work) / w->T;
+}
+
+void vsx_power_avg_many(const vsx_power *w, const vsx_power_model *m, int count,
+			double *scratch, double *out)
+{
+	int lanes = w->sym == SYM_QUARTER && w->n / w->sym >= ABS_NLOC;
+	for (int k0 = 0; k0 < count; k0 += POWER_LANES) {
+		double cd[6 * POWER_LANES], c[4], d[2], v[POWER_LANES];
+		int nk = count - k0 < POWER_LANES ? count - k0 : POWER_LANES, done = 0;
+		for (int l = 0; l < POWER_LANES; l++) {
+			vsx_power_coefficients(&m[k0 + (l < nk ? l : 0)], c, d);
+			for (int j = 0; j < 6; j++)
+				cd[j * POWER_LANES + l] = j < 4 ? c[j] : d[j - 4];
+		}
+		if (lanes)
+			done = power_lanes(w, cd, v);
+		for (int l = 0; l < nk; l++) {
+			if (done >> l & 1) {
+				out[k0 + l] = v[l];
+				continue;
+			}
+			for (int j = 0; j < 6; j++)
+				*(j < 4 ? &c[j] : &d[j - 4]) = cd[j * POWER_LANES + l];
+			out[k0 + l] = avg_one(w, c, d, scratch);
+		}
+	}
+}
+
+double vsx_power_avg(const vsx_power *w, const vsx_power_model *m, double *scratch)
+{
+	double v;
+	vsx_power_avg_many(w, m, 1, scratch, &v);
+	return v;
 }
 
 void vsx_power_eval(const vsx_power *w, const vsx_power_model *m, double *scratch,
@@ -337,7 +380,11 @@ void vsx_power_eval(const vsx_power *w, const vsx_power_model *m, double *scratc
 	r->p_avg = vsx_power_avg(w, m, scratch);
 	double *A, *B, *P, *work;
 	long long *f;
+	double c[4], d[2];
+	vsx_power_coefficients(m, c, d);
 	layout(w, scratch, &A, &B, &P, &f, &work);
+	factors(w, c, d, A, B);
+	product(w, A, B, P);
 	r->p_peak = absint_peak(P, w->n / w->sym);
 	r->e_cycle = r->p_avg * w->T;
 	r->p_dd = w->p_dd;

@@ -1,0 +1,79 @@
+/* The mean |P| of POWER_LANES stiffness points at once, one a vector
+ * lane, where absint would find no root to place: the quarter-wave case
+ * in which A (tau_i) runs from its zero at t = 0 with one sign and
+ * monotone magnitude to T/4, B (q_i') falls from positive values to its
+ * zero at T/4, and neither end's slope hides a root. Then absint's only
+ * root is A's at sample 0 (when A < 0 after it), where F is 0, its sum is
+ * sym |F(m)|, and it keeps it unless the rounding of F is too large
+ * (ABS_EXACT_TOL). Each lane does absint's and power.c's arithmetic in
+ * their order, so the values are theirs to the bit at every vector width;
+ * the other lanes go to absint. */
+#include <float.h>
+#include <stdatomic.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "absint.h"
+#include "locpoly.h"
+#include "power_impl.h"
+#include "vsx/power.h"
+
+#define LANES_CAT_(a, b) a##b
+#define LANES_CAT(a, b) LANES_CAT_(a, b)
+
+#define LANES_W 2
+#define LANES_FN lanes_base
+#define LANES_ATTR
+#include "lanes_body.h"
+#undef LANES_W
+#undef LANES_FN
+#undef LANES_ATTR
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define LANES_W 4
+#define LANES_FN lanes_avx2
+#define LANES_ATTR __attribute__((target("avx2")))
+#include "lanes_body.h"
+#undef LANES_W
+#undef LANES_FN
+#undef LANES_ATTR
+
+#define LANES_W 8
+#define LANES_FN lanes_avx512
+#define LANES_ATTR __attribute__((target("avx512f")))
+#include "lanes_body.h"
+
+static int cpu_level(void)
+{
+	__builtin_cpu_init();
+	return __builtin_cpu_supports("avx512f") ? 2 : __builtin_cpu_supports("avx2") ? 1 : 0;
+}
+#else
+static int cpu_level(void)
+{
+	return 0;
+}
+#endif
+
+static atomic_int level = -1;
+
+int vsx_power_simd(int max)
+{
+	int have = cpu_level(), l = max < 0 || max > have ? have : max;
+	atomic_store(&level, l);
+	return l;
+}
+
+int power_lanes(const vsx_power *w, const double *cd, double *out)
+{
+	int l = atomic_load_explicit(&level, memory_order_relaxed);
+	if (l < 0)
+		l = vsx_power_simd(-1);
+#if defined(__x86_64__) && defined(__GNUC__)
+	if (l == 2)
+		return lanes_avx512(w, cd, out);
+	if (l == 1)
+		return lanes_avx2(w, cd, out);
+#endif
+	return lanes_base(w, cd, out);
+}
