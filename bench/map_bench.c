@@ -3,7 +3,9 @@
  * threads), and vsx_fmt_double over its values (ns a number, best of
  * RUNS).
  *
- * usage: map_bench [--threads N] [--runs N] [--n POINTS_PER_AXIS] */
+ * usage: map_bench [--threads N] [--runs N] [--n POINTS_PER_AXIS]
+ *                  [--simd LEVEL]  (vsx_power_simd: 0 SSE2, 1 AVX2, 2 AVX-512)
+ * cpu_ms: the processor time of the fastest run, all threads. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,12 +13,18 @@
 
 #include "vsx/map.h"
 #include "vsx/num.h"
+#include "vsx/power.h"
+
+static double clock_s(clockid_t id)
+{
+	struct timespec ts;
+	clock_gettime(id, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 static double now(void)
 {
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+	return clock_s(CLOCK_MONOTONIC);
 }
 
 static int cube(vsx_map *m, int threads, int n)
@@ -41,7 +49,7 @@ static int cube(vsx_map *m, int threads, int n)
 
 int main(int argc, char **argv)
 {
-	int threads = 2, runs = 7, n = 75;
+	int threads = 2, runs = 7, n = 75, simd = -1;
 	for (int i = 1; i + 1 < argc; i += 2) {
 		if (!strcmp(argv[i], "--threads"))
 			threads = atoi(argv[i + 1]);
@@ -49,15 +57,19 @@ int main(int argc, char **argv)
 			runs = atoi(argv[i + 1]);
 		else if (!strcmp(argv[i], "--n"))
 			n = atoi(argv[i + 1]);
+		else if (!strcmp(argv[i], "--simd"))
+			simd = atoi(argv[i + 1]);
 	}
+	simd = vsx_power_simd(simd);
 	vsx_map m;
-	double best = 1e9;
+	double best = 1e9, cpu = 0;
 	for (int r = 0; r < runs; r++) {
-		double t0 = now();
+		double t0 = now(), c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
 		if (cube(&m, threads, n))
 			return 2;
 		double t = now() - t0;
-		best = t < best ? t : best;
+		if (t < best)
+			best = t, cpu = clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
 		if (r + 1 < runs)
 			vsx_map_free(&m);
 	}
@@ -75,8 +87,9 @@ int main(int argc, char **argv)
 		fbest = t < fbest ? t : fbest;
 		bytes = (size_t)(o - buf);
 	}
-	printf("compute_ms=%.2f threads=%d points=%zu ns_per_point=%.1f fmt_ns=%.1f fmt_bytes=%zu\n",
-	       1e3 * best, threads, m.npoints, 1e9 * best / (double)m.npoints,
+	printf("compute_ms=%.2f cpu_ms=%.2f threads=%d simd=%d points=%zu ns_per_point=%.1f "
+	       "fmt_ns=%.1f fmt_bytes=%zu\n",
+	       1e3 * best, 1e3 * cpu, threads, simd, m.npoints, 1e9 * best / (double)m.npoints,
 	       1e9 * fbest / (double)m.npoints, bytes);
 	free(buf);
 	vsx_map_free(&m);

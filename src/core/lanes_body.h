@@ -13,51 +13,82 @@ LANES_ATTR static int LANES_FN(const vsx_power *w, const double *cd, double *out
 	const double *t0 = w->x[T0], *t1 = w->x[T1], *t2 = w->x[T2];
 	int m = w->n / SYM_QUARTER, mask = 0;
 	for (int g = 0; g < POWER_LANES; g += LANES_W) {
-		vd c[4], d[2];
-		for (int j = 0; j < 6; j++)
-			memcpy(j < 4 ? &c[j] : &d[j - 4], cd + j * POWER_LANES + g, sizeof(vd));
-		/* A[0] and B[m] are 0 (absint_pad); ya, yb: the end stencils */
-		vd zero = { 0 }, pa = zero, pb = d[0] * q1[0] + d[1] * t1[0], ya[NLOC], yb[NLOC];
-		vm inc = (vm)(pa == pa), dec = inc, bdec = inc;
-		ya[LOC0] = yb[LOC0] = zero;
+		vd c0, c1, c2, c3, d0, d1;
+		memcpy(&c0, cd + g, sizeof c0);
+		memcpy(&c1, cd + POWER_LANES + g, sizeof c1);
+		memcpy(&c2, cd + 2 * POWER_LANES + g, sizeof c2);
+		memcpy(&c3, cd + 3 * POWER_LANES + g, sizeof c3);
+		memcpy(&d0, cd + 4 * POWER_LANES + g, sizeof d0);
+		memcpy(&d1, cd + 5 * POWER_LANES + g, sizeof d1);
+		/* A[0] and B[m] are 0 (absint_pad) */
+		vd zero = { 0 }, pa = zero, pb = d0 * q1[0] + d1 * t1[0];
+		vm ainc = (vm)(pa == pa), adec = ainc, binc = ainc, bdec = ainc;
 		for (int i = 1; i <= m; i++) {
-			vd a = c[0] * q2[i] + c[1] * t2[i] + c[2] * t0[i] + c[3] * q0[i];
-			inc &= (vm)(a >= pa);
-			dec &= (vm)(a <= pa);
+			vd a = c0 * q2[i] + c1 * t2[i] + c2 * t0[i] + c3 * q0[i];
+			ainc &= (vm)(a >= pa);
+			adec &= (vm)(a <= pa);
 			pa = a;
-			if (i < NLOC - LOC0) {
-				ya[LOC0 + i] = a;
-				if (i <= LOC0)
-					ya[LOC0 - i] = -a;
-			}
 			if (i == m)
 				break;
-			vd b = d[0] * q1[i] + d[1] * t1[i];
+			vd b = d0 * q1[i] + d1 * t1[i];
+			binc &= (vm)(b > pb);
 			bdec &= (vm)(b < pb);
 			pb = b;
-			int k = m - i; /* pb is B[m - k] */
-			if (k < NLOC - LOC0) {
-				yb[LOC0 + k] = -pb;
-				if (k <= LOC0)
-					yb[LOC0 - k] = pb;
-			}
 		}
+		/* the end stencils: A[-3 .. 4] (odd about 0), B[m - 3 .. m + 4]
+		 * (odd about m), and B's at segment m - 1 */
+		vd ya[NLOC], yb[NLOC], yl[NLOC], a1, bm = pb;
+		ya[LOC0] = yb[LOC0] = yl[LOC0 + 1] = zero;
+		for (int k = 1; k < NLOC - LOC0; k++) {
+			vd a = c0 * q2[k] + c1 * t2[k] + c2 * t0[k] + c3 * q0[k];
+			vd b = d0 * q1[m - k] + d1 * t1[m - k];
+			ya[LOC0 + k] = a;
+			yb[LOC0 + k] = -b;
+			yl[LOC0 + 1 - k] = b;
+			if (k <= LOC0) {
+				ya[LOC0 - k] = -a;
+				yb[LOC0 - k] = b;
+			}
+			if (k < NLOC - LOC0 - 1)
+				yl[LOC0 + 1 + k] = -b;
+		}
+		a1 = ya[LOC0 + 1];
 		/* odd_end_root: the slopes of A at 0 (dir 1) and B at m (dir -1) */
-		vd sa = zero, sb = zero, a1 = ya[LOC0 + 1], bm = pb;
+		vd sa = zero, sb = zero;
 		for (int j = 0; j < NLOC; j++) {
 			sa += absint_Lmat[1][j] * ya[j];
 			sb += absint_Lmat[1][j] * yb[j];
 		}
 		vm root = (((vm)(sa < 0) ^ (vm)(a1 < 0)) & (vm)(sa != 0)) |
 			  (((vm)(sb * -1 < 0) ^ (vm)(bm < 0)) & (vm)(sb != 0));
-		vm ok = ((vm)(a1 > 0) & inc) | ((vm)(a1 < 0) & dec);
-		ok &= bdec & (vm)(bm > 0) & ~root;
+		vm ok = ((vm)(a1 > 0) & ainc) | ((vm)(a1 < 0) & adec);
+		ok &= ~root & (((vm)(bm > 0) & bdec) | ((vm)(bm < 0) & binc));
+		/* B < 0 crosses to its zero at m: root01 must place the root at
+		 * u = 1 exactly (its polynomial at 1 not above 0), where F is
+		 * F(m) and the sum |F(m)| again */
+		vm neg = ok & (vm)(bm < 0);
+		int any = 0;
+		for (int l = 0; l < LANES_W; l++)
+			any |= neg[l] != 0;
+		if (any) {
+			vd fhi = zero;
+			for (int k = NLOC - 1; k >= 0; k--) {
+				vd ck = zero;
+				for (int j = 0; j < NLOC; j++)
+					ck += absint_Lmat[k][j] * yl[j];
+				fhi = k == NLOC - 1 ? ck : fhi * 1 + ck;
+			}
+			vm mag = (vm){ 0 } + INT64_MAX;
+			vm at1 = ((vm)(fhi < 0) & ~(vm)((vd)((vm)bm & mag) < (vd)((vm)fhi & mag))) |
+				 (vm)(fhi == 0);
+			ok &= ~neg | at1;
+		}
 		/* F_at(F, m) and F->scale of power.c's weights */
-		vd F = zero, scale = zero, total;
+		vd F = zero, scale = zero, total, cj[4] = { c0, c1, c2, c3 }, dk[2] = { d0, d1 };
 		vm mag = (vm){ 0 } + INT64_MAX;
 		for (int j = 0; j < 4; j++)
 			for (int k = 0; k < 2; k++) {
-				vd wt = c[j] * d[k];
+				vd wt = cj[j] * dk[k];
 				F += wt * w->phi[j][k][m];
 				scale += (vd)((vm)wt & mag) * w->phimax[j][k];
 			}

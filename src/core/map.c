@@ -306,13 +306,14 @@ static void flush(worker *wk)
 	wk->npm = 0;
 }
 
-/* grid point idx into val[][k], its p_avg by the batch; fresh: the
- * direct drive is computed anew */
-static void run_point(worker *wk, vsx_params *p, const int *idx, size_t k, int fresh)
+/* grid point idx into val[][k], its p_avg by the batch; p holds the
+ * point before but in axes from ...; fresh: the direct drive is
+ * computed anew */
+static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_t k, int fresh)
 {
 	job *j = wk->j;
 	vsx_map *m = j->m;
-	for (int a = 0; a < m->naxes; a++)
+	for (int a = from; a < m->naxes; a++)
 		vsx_param_put_double(p, m->axis[a].key, j->values[a][idx[a]]);
 	size_t combo = combo_of(j, idx);
 	if (combo != wk->current || wk->npm == BATCH || (wk->npm && wk->pk + (size_t)wk->npm != k))
@@ -323,9 +324,8 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, size_t k, int f
 	}
 	if (!wk->npm)
 		wk->pk = k;
-	vsx_power_model pm;
-	vsx_power_model_from_params(p, &pm);
-	wk->pm[wk->npm++] = pm;
+	vsx_power_model *pm = &wk->pm[wk->npm++];
+	vsx_power_model_from_params(p, pm);
 	vsx_drive dr;
 	vsx_drive_result r;
 	if (j->need_drive || j->need_dd_drive)
@@ -333,16 +333,16 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, size_t k, int f
 	void (*eval)(const vsx_power *, const vsx_power_model *, const vsx_drive *, double *,
 		     vsx_drive_result *) = j->peaks ? vsx_drive_eval_model : vsx_drive_eval_means;
 	if (j->need_drive)
-		eval(wk->w, &pm, &dr, wk->scratch, &r);
+		eval(wk->w, pm, &dr, wk->scratch, &r);
 	if (j->need_dd_drive && (fresh || j->dd_per_point)) {
 		vsx_power_model dm;
-		vsx_drive_direct(&pm, &dm);
+		vsx_drive_direct(pm, &dm);
 		eval(wk->w, &dm, &dr, wk->scratch, &wk->dd);
 		wk->dd.p_dd_elec = wk->dd.p_elec;
 	}
 	for (int v = 0; v < m->nvalues; v++)
 		if (!batched(&m->value[v]))
-			m->val[v][k] = value_at(wk, &m->value[v], &pm, &r, wk->pdd);
+			m->val[v][k] = value_at(wk, &m->value[v], pm, &r, wk->pdd);
 }
 
 /* the points task * chunk ... of the block's runs in their order */
@@ -365,10 +365,11 @@ static void run_task(worker *wk, size_t task)
 		index_of(m, 0, j->last + 1, ru->o, idx);
 		index_of(m, j->last + 1, m->naxes, s, idx);
 		for (size_t s_at = s; s < s1; s++, pos++) {
+			int a = 0;
 			if (s > s_at) /* the next point: an odometer, the last axis fastest */
-				for (int a = m->naxes - 1; a > j->last && ++idx[a] == m->axis[a].n; a--)
+				for (a = m->naxes - 1; a > j->last && ++idx[a] == m->axis[a].n; a--)
 					idx[a] = 0;
-			run_point(wk, &p, idx, ru->o * j->suffix + s - m->first, pos == p0);
+			run_point(wk, &p, idx, a, ru->o * j->suffix + s - m->first, pos == p0);
 		}
 	}
 	flush(wk);

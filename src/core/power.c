@@ -267,7 +267,7 @@ void vsx_power_model_from_params(const vsx_params *p, vsx_power_model *m)
 	m->k_po = (t == VSX_SOPEA || t == VSX_SIOPEA) ? p->k_po : 0;
 }
 
-void vsx_power_coefficients(const vsx_power_model *m, double c[4], double d[2])
+static inline void coefficients(const vsx_power_model *m, double c[4], double d[2])
 {
 	double alpha = 1 + m->k_po * m->inv_ks;
 	c[0] = m->I_i * alpha;
@@ -276,6 +276,11 @@ void vsx_power_coefficients(const vsx_power_model *m, double c[4], double d[2])
 	c[3] = m->k_po + m->k_pi * alpha;
 	d[0] = alpha;
 	d[1] = m->inv_ks;
+}
+
+void vsx_power_coefficients(const vsx_power_model *m, double c[4], double d[2])
+{
+	coefficients(m, c, d);
 }
 
 /* the samples of the factors tau_i (A) and q_i' (B), padded */
@@ -349,9 +354,14 @@ void vsx_power_avg_many(const vsx_power *w, const vsx_power_model *m, int count,
 		double cd[6 * POWER_LANES], c[4], d[2], v[POWER_LANES];
 		int nk = count - k0 < POWER_LANES ? count - k0 : POWER_LANES, done = 0;
 		for (int l = 0; l < POWER_LANES; l++) {
-			vsx_power_coefficients(&m[k0 + (l < nk ? l : 0)], c, d);
-			for (int j = 0; j < 6; j++)
-				cd[j * POWER_LANES + l] = j < 4 ? c[j] : d[j - 4];
+			double *x = cd + l;
+			coefficients(&m[k0 + (l < nk ? l : 0)], c, d);
+			x[0] = c[0];
+			x[POWER_LANES] = c[1];
+			x[2 * POWER_LANES] = c[2];
+			x[3 * POWER_LANES] = c[3];
+			x[4 * POWER_LANES] = d[0];
+			x[5 * POWER_LANES] = d[1];
 		}
 		if (lanes)
 			done = power_lanes(w, cd, v);
