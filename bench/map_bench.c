@@ -4,7 +4,8 @@
  * RUNS).
  *
  * usage: map_bench [--threads N] [--runs N] [--n POINTS_PER_AXIS]
- *                  [--simd LEVEL]  (vsx_power_simd: 0 SSE2, 1 AVX2, 2 AVX-512)
+ *                  [--simd LEVEL]  (vsx_power_simd: -1 none, 0 SSE2, 1 AVX2,
+ *                                  2 AVX-512; default the widest)
  * cpu_ms: the processor time of the fastest run, all threads. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -49,7 +50,7 @@ static int cube(vsx_map *m, int threads, int n)
 
 int main(int argc, char **argv)
 {
-	int threads = 2, runs = 7, n = 75, simd = -1;
+	int threads = 2, runs = 7, n = 75, simd = VSX_SIMD_BEST;
 	for (int i = 1; i + 1 < argc; i += 2) {
 		if (!strcmp(argv[i], "--threads"))
 			threads = atoi(argv[i + 1]);

@@ -57,11 +57,14 @@ double vsx_power_avg(const vsx_power *w, const vsx_power_model *m, double *scrat
  * lanes: the same values */
 void vsx_power_avg_many(const vsx_power *w, const vsx_power_model *m, int count,
 			double *scratch, double *out);
-/* The widest vector instructions the evaluations use: 0 baseline x86-64
- * (SSE2), 1 AVX2, 2 AVX-512F; max < 0 or above what the processor runs:
- * the widest it runs (the default). Returns the level set; every level
- * gives the same values. */
-int vsx_power_simd(int max);
+/* How vsx_power_avg and vsx_power_avg_many run, for the whole process:
+ * VSX_SIMD_NONE every point through the general search for the roots of
+ * P; the other levels take the points that need no search in vector
+ * lanes of SSE2 (baseline x86-64), AVX2 or AVX-512F, at most the widest
+ * the processor runs; VSX_SIMD_BEST (the default) that widest. Every
+ * level gives the same bits. Returns the level set. */
+enum { VSX_SIMD_NONE = -1, VSX_SIMD_SSE2, VSX_SIMD_AVX2, VSX_SIMD_AVX512, VSX_SIMD_BEST };
+int vsx_power_simd(int level);
 void vsx_power_eval(const vsx_power *w, const vsx_power_model *m, double *scratch,
 		    vsx_power_result *r);
 

@@ -46,20 +46,22 @@
 static int cpu_level(void)
 {
 	__builtin_cpu_init();
-	return __builtin_cpu_supports("avx512f") ? 2 : __builtin_cpu_supports("avx2") ? 1 : 0;
+	return __builtin_cpu_supports("avx512f") ? VSX_SIMD_AVX512
+	       : __builtin_cpu_supports("avx2")  ? VSX_SIMD_AVX2
+						 : VSX_SIMD_SSE2;
 }
 #else
 static int cpu_level(void)
 {
-	return 0;
+	return VSX_SIMD_SSE2;
 }
 #endif
 
-static atomic_int level = -1;
+static atomic_int level = VSX_SIMD_BEST; /* until resolved */
 
-int vsx_power_simd(int max)
+int vsx_power_simd(int want)
 {
-	int have = cpu_level(), l = max < 0 || max > have ? have : max;
+	int have = cpu_level(), l = want < VSX_SIMD_NONE || want > have ? have : want;
 	atomic_store(&level, l);
 	return l;
 }
@@ -67,12 +69,14 @@ int vsx_power_simd(int max)
 int power_lanes(const vsx_power *w, const double *cd, double *out)
 {
 	int l = atomic_load_explicit(&level, memory_order_relaxed);
-	if (l < 0)
-		l = vsx_power_simd(-1);
+	if (l == VSX_SIMD_BEST)
+		l = vsx_power_simd(VSX_SIMD_BEST);
+	if (l == VSX_SIMD_NONE)
+		return 0;
 #if defined(__x86_64__) && defined(__GNUC__)
-	if (l == 2)
+	if (l == VSX_SIMD_AVX512)
 		return lanes_avx512(w, cd, out);
-	if (l == 1)
+	if (l == VSX_SIMD_AVX2)
 		return lanes_avx2(w, cd, out);
 #endif
 	return lanes_base(w, cd, out);

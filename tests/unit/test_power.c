@@ -605,6 +605,70 @@ static void test_prepare_once_evaluate_many(void **state)
 	vsx_power_free(NULL);
 }
 
+/* Every vector level (vsx_power_simd: SSE2, AVX2, AVX-512 where the
+ * processor has them) gives the bits of the general root search
+ * (VSX_SIMD_NONE), for batches of any length and for one point at a
+ * time. Gravity off: A and B are pure sines and
+ * P_avg = A^2 w |beta gamma| / pi (test_closed_form_no_gravity); the
+ * grid has beta < 0 (k_s + k_po < I_o w^2 = 229: q_i' opposite to q_o')
+ * and beta > 0. With gravity, points the lanes hand to absint follow:
+ * the valley and the small lobe (roots between samples), a root hidden
+ * by the slope at T/4 (60/240/380) and P small against its parts, where
+ * the antiderivative's rounding needs the series (10/120/200). */
+static void test_vector_levels_agree(void **state)
+{
+	(void)state;
+	enum { NG = 5 * 3 * 3, NX = 4, NP = NG + NX };
+	static const double ks[5] = { 10, 40, 100, 300, 750 }, kpi[3] = { 10, 130, 700 },
+			    kpo[3] = { 10, 170, 420 };
+	static const double extra[NX][3] = { { 40, 700, 170 }, { 550, 130, 420 }, { 60, 240, 380 },
+					     { 10, 120, 200 } };
+	const double w = TAU * 2.5, A = 10 * DEG, Io = 0.93, Ii = 1.15;
+	double want[NP], got[NP];
+	vsx_power_model m[NP];
+	for (int grav = 0; grav < 2; grav++) {
+		vsx_params p = params(VSX_SIOPEA);
+		p.gravity = grav;
+		vsx_traj tr;
+		vsx_err e;
+		assert_int_equal(vsx_traj_init(&tr, &p, &e), 0);
+		vsx_power *pw = vsx_power_alloc(vsx_power_size(&tr));
+		double *scratch = pw ? malloc(sizeof(double) * (size_t)vsx_power_scratch_len(pw)) : NULL;
+		assert_non_null(scratch);
+		vsx_power_prepare(pw, &tr, p.freq_hz, p.I_o, grav ? G0 : 0);
+		for (int i = 0; i < NP; i++) {
+			p.k_s = i < NG ? ks[i / 9] : extra[i - NG][0];
+			p.k_pi = i < NG ? kpi[i / 3 % 3] : extra[i - NG][1];
+			p.k_po = i < NG ? kpo[i % 3] : extra[i - NG][2];
+			vsx_power_model_from_params(&p, &m[i]);
+		}
+		int top = vsx_power_simd(VSX_SIMD_BEST);
+		for (int level = VSX_SIMD_NONE; level <= top; level++) {
+			assert_int_equal(vsx_power_simd(level), level);
+			vsx_power_avg_many(pw, m, NP, scratch, got);
+			for (int i = 0; i < NP; i++) {
+				char what[80];
+				snprintf(what, sizeof what, "gravity %d, level %d, point %d", grav, level, i);
+				if (level == VSX_SIMD_NONE)
+					want[i] = got[i];
+				if (memcmp(&got[i], &want[i], sizeof got[i]))
+					fail_msg("%s: %.17g, the root search %.17g", what, got[i], want[i]);
+				double one = vsx_power_avg(pw, &m[i], scratch);
+				if (memcmp(&one, &got[i], sizeof one))
+					fail_msg("%s: one at a time %.17g, batch %.17g", what, one, got[i]);
+				if (grav || i >= NG)
+					continue;
+				double beta = 1 + (kpo[i % 3] - Io * w * w) / ks[i / 9];
+				double gamma = beta * (kpi[i / 3 % 3] - Ii * w * w) + kpo[i % 3] - Io * w * w;
+				close_rel(got[i], A * A * w * fabs(beta * gamma) / M_PI, 1e-12, what);
+			}
+		}
+		vsx_power_simd(VSX_SIMD_BEST);
+		free(scratch);
+		vsx_power_free(pw);
+	}
+}
+
 /* The mean over the periodic orbit does not depend on how many
  * periods t_m spans; the direct drive does not depend on the springs. */
 static void test_periods_and_independence(void **state)
@@ -676,6 +740,7 @@ int main(void)
 		cmocka_unit_test(test_valley_point),
 		cmocka_unit_test(test_large_ks_tends_to_pea),
 		cmocka_unit_test(test_prepare_once_evaluate_many),
+		cmocka_unit_test(test_vector_levels_agree),
 		cmocka_unit_test(test_periods_and_independence),
 		cmocka_unit_test(test_file_trajectory),
 	};
