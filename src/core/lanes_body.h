@@ -1,18 +1,18 @@
 /* The kernel of power_lanes.c, included there once per vector width:
  * LANES_W doubles a vector, LANES_FN its name, LANES_ATTR its target.
- * POWER_LANES points, LANES_W at a time; returns the mask of the lanes
- * whose out is set (see power_lanes.c). */
+ * The first n of POWER_LANES points, LANES_W at a time; returns the
+ * mask of the lanes whose out is set (see power_lanes.c). */
 #define vd LANES_CAT(vd, LANES_W)
 #define vm LANES_CAT(vm, LANES_W)
 typedef double vd __attribute__((vector_size(LANES_W * sizeof(double))));
 typedef int64_t vm __attribute__((vector_size(LANES_W * sizeof(int64_t))));
 
-LANES_ATTR static int LANES_FN(const vsx_power *w, const double *cd, double *out)
+LANES_ATTR static int LANES_FN(const vsx_power *w, const double *cd, int n, double *out)
 {
 	const double *q0 = w->x[Q0], *q1 = w->x[Q1], *q2 = w->x[Q2];
 	const double *t0 = w->x[T0], *t1 = w->x[T1], *t2 = w->x[T2];
 	int m = w->n / SYM_QUARTER, mask = 0;
-	for (int g = 0; g < POWER_LANES; g += LANES_W) {
+	for (int g = 0; g < n; g += LANES_W) {
 		vd c0, c1, c2, c3, d0, d1;
 		memcpy(&c0, cd + g, sizeof c0);
 		memcpy(&c1, cd + POWER_LANES + g, sizeof c1);

@@ -364,7 +364,7 @@ void vsx_power_avg_many(const vsx_power *w, const vsx_power_model *m, int count,
 			x[5 * POWER_LANES] = d[1];
 		}
 		if (lanes)
-			done = power_lanes(w, cd, v);
+			done = power_lanes(w, cd, nk, v);
 		for (int l = 0; l < nk; l++) {
 			if (done >> l & 1) {
 				out[k0 + l] = v[l];

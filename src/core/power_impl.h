@@ -37,11 +37,12 @@ struct vsx_power {
 
 void vsx_power_coefficients(const vsx_power_model *m, double c[4], double d[2]);
 
-/* power_lanes.c: the mean |P| at POWER_LANES points (cd: rows of
- * POWER_LANES, c[0..3] then d[0..1] of vsx_power_coefficients) of a
- * quarter-wave trajectory, where the samples show that absint would
- * place no root; returns the mask of the lanes set in out */
+/* power_lanes.c: the mean |P| at n <= POWER_LANES points (cd: rows of
+ * POWER_LANES, c[0..3] then d[0..1] of vsx_power_coefficients, the
+ * lanes past n copies of a point) of a quarter-wave trajectory, where
+ * the samples show that absint would place no root; returns the mask of
+ * the lanes set in out */
 #define POWER_LANES 8
-int power_lanes(const vsx_power *w, const double *cd, double *out);
+int power_lanes(const vsx_power *w, const double *cd, int n, double *out);
 
 #endif

@@ -66,7 +66,7 @@ int vsx_power_simd(int want)
 	return l;
 }
 
-int power_lanes(const vsx_power *w, const double *cd, double *out)
+int power_lanes(const vsx_power *w, const double *cd, int n, double *out)
 {
 	int l = atomic_load_explicit(&level, memory_order_relaxed);
 	if (l == VSX_SIMD_BEST)
@@ -75,9 +75,9 @@ int power_lanes(const vsx_power *w, const double *cd, double *out)
 		return 0;
 #if defined(__x86_64__) && defined(__GNUC__)
 	if (l == VSX_SIMD_AVX512)
-		return lanes_avx512(w, cd, out);
+		return lanes_avx512(w, cd, n, out);
 	if (l == VSX_SIMD_AVX2)
-		return lanes_avx2(w, cd, out);
+		return lanes_avx2(w, cd, n, out);
 #endif
-	return lanes_base(w, cd, out);
+	return lanes_base(w, cd, n, out);
 }
