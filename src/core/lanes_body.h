@@ -7,11 +7,12 @@
 typedef double vd __attribute__((vector_size(LANES_W * sizeof(double))));
 typedef int64_t vm __attribute__((vector_size(LANES_W * sizeof(int64_t))));
 
-LANES_ATTR static int LANES_FN(const vsx_power *w, const double *cd, int n, double *out)
+LANES_ATTR static uint64_t LANES_FN(const vsx_power *w, const double *cd, int n, double *out)
 {
 	const double *q0 = w->x[Q0], *q1 = w->x[Q1], *q2 = w->x[Q2];
 	const double *t0 = w->x[T0], *t1 = w->x[T1], *t2 = w->x[T2];
-	int m = w->n / SYM_QUARTER, mask = 0;
+	int m = w->n / SYM_QUARTER;
+	uint64_t mask = 0;
 	for (int g = 0; g < n; g += LANES_W) {
 		vd c0, c1, c2, c3, d0, d1;
 		memcpy(&c0, cd + g, sizeof c0);
@@ -20,24 +21,9 @@ LANES_ATTR static int LANES_FN(const vsx_power *w, const double *cd, int n, doub
 		memcpy(&c3, cd + 3 * POWER_LANES + g, sizeof c3);
 		memcpy(&d0, cd + 4 * POWER_LANES + g, sizeof d0);
 		memcpy(&d1, cd + 5 * POWER_LANES + g, sizeof d1);
-		/* A[0] and B[m] are 0 (absint_pad) */
-		vd zero = { 0 }, pa = zero, pb = d0 * q1[0] + d1 * t1[0];
-		vm ainc = (vm)(pa == pa), adec = ainc, binc = ainc, bdec = ainc;
-		for (int i = 1; i <= m; i++) {
-			vd a = c0 * q2[i] + c1 * t2[i] + c2 * t0[i] + c3 * q0[i];
-			ainc &= (vm)(a >= pa);
-			adec &= (vm)(a <= pa);
-			pa = a;
-			if (i == m)
-				break;
-			vd b = d0 * q1[i] + d1 * t1[i];
-			binc &= (vm)(b > pb);
-			bdec &= (vm)(b < pb);
-			pb = b;
-		}
-		/* the end stencils: A[-3 .. 4] (odd about 0), B[m - 3 .. m + 4]
-		 * (odd about m), and B's at segment m - 1 */
-		vd ya[NLOC], yb[NLOC], yl[NLOC], a1, bm = pb;
+		/* the end stencils: A[-3 .. 4] (odd about 0, A[0] = 0), B[m - 3 ..
+		 * m + 4] (odd about m, B[m] = 0) and B's at segment m - 1 */
+		vd zero = { 0 }, ya[NLOC], yb[NLOC], yl[NLOC];
 		ya[LOC0] = yb[LOC0] = yl[LOC0 + 1] = zero;
 		for (int k = 1; k < NLOC - LOC0; k++) {
 			vd a = c0 * q2[k] + c1 * t2[k] + c2 * t0[k] + c3 * q0[k];
@@ -52,7 +38,22 @@ LANES_ATTR static int LANES_FN(const vsx_power *w, const double *cd, int n, doub
 			if (k < NLOC - LOC0 - 1)
 				yl[LOC0 + 1 + k] = -b;
 		}
-		a1 = ya[LOC0 + 1];
+		vd a1 = ya[LOC0 + 1], bm = yl[LOC0], b0 = d0 * q1[0] + d1 * t1[0];
+		/* |A| rising from A[1], |B| falling from B[0], each of one sign:
+		 * the sign bits of A[1] and B[0] flipped off */
+		vm sgn = (vm){ 0 } + INT64_MIN, fa = (vm)a1 & sgn, fb = (vm)b0 & sgn;
+		vd pa = zero, pb = (vd)((vm)b0 ^ fb);
+		vm ok = (vm)((vd)((vm)a1 ^ fa) > zero) & (vm)((vd)((vm)bm ^ fb) > zero);
+		for (int i = 1; i <= m; i++) {
+			vd a = (vd)((vm)(c0 * q2[i] + c1 * t2[i] + c2 * t0[i] + c3 * q0[i]) ^ fa);
+			ok &= (vm)(a >= pa);
+			pa = a;
+			if (i == m)
+				break;
+			vd b = (vd)((vm)(d0 * q1[i] + d1 * t1[i]) ^ fb);
+			ok &= (vm)(b < pb);
+			pb = b;
+		}
 		/* odd_end_root: the slopes of A at 0 (dir 1) and B at m (dir -1) */
 		vd sa = zero, sb = zero;
 		for (int j = 0; j < NLOC; j++) {
@@ -61,8 +62,7 @@ LANES_ATTR static int LANES_FN(const vsx_power *w, const double *cd, int n, doub
 		}
 		vm root = (((vm)(sa < 0) ^ (vm)(a1 < 0)) & (vm)(sa != 0)) |
 			  (((vm)(sb * -1 < 0) ^ (vm)(bm < 0)) & (vm)(sb != 0));
-		vm ok = ((vm)(a1 > 0) & ainc) | ((vm)(a1 < 0) & adec);
-		ok &= ~root & (((vm)(bm > 0) & bdec) | ((vm)(bm < 0) & binc));
+		ok &= ~root;
 		/* B < 0 crosses to its zero at m: root01 must place the root at
 		 * u = 1 exactly (its polynomial at 1 not above 0), where F is
 		 * F(m) and the sum |F(m)| again */
@@ -97,7 +97,7 @@ LANES_ATTR static int LANES_FN(const vsx_power *w, const double *cd, int n, doub
 		vd v = SYM_QUARTER * total / w->T;
 		memcpy(out + g, &v, sizeof v);
 		for (int l = 0; l < LANES_W; l++)
-			mask |= ok[l] ? 1 << (g + l) : 0;
+			mask |= ok[l] ? (uint64_t)1 << (g + l) : 0;
 	}
 	return mask;
 }

@@ -179,6 +179,7 @@ typedef struct {
 	double *values[VSX_MAP_MAX_AXES]; /* vsx_axis_value of every index */
 	atomic_size_t next, done;
 	atomic_int cancel;
+	int single[VSX_MAP_MAX_VALUES], nsingle; /* the values not batched */
 	int need_drive;     /* a value of the drive at each point */
 	int need_dd_drive;  /* a drive value of the direct drive */
 	int dd_per_point;   /* the direct drive varies with a stiffness axis (gear_ratio) */
@@ -315,7 +316,7 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_
 	vsx_map *m = j->m;
 	for (int a = from; a < m->naxes; a++)
 		vsx_param_put_double(p, m->axis[a].key, j->values[a][idx[a]]);
-	size_t combo = combo_of(j, idx);
+	size_t combo = from <= j->last || wk->current == SIZE_MAX ? combo_of(j, idx) : wk->current;
 	if (combo != wk->current || wk->npm == BATCH || (wk->npm && wk->pk + (size_t)wk->npm != k))
 		flush(wk);
 	if (combo != wk->current) {
@@ -340,9 +341,10 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_
 		eval(wk->w, &dm, &dr, wk->scratch, &wk->dd);
 		wk->dd.p_dd_elec = wk->dd.p_elec;
 	}
-	for (int v = 0; v < m->nvalues; v++)
-		if (!batched(&m->value[v]))
-			m->val[v][k] = value_at(wk, &m->value[v], pm, &r, wk->pdd);
+	for (int i = 0; i < j->nsingle; i++) {
+		int v = j->single[i];
+		m->val[v][k] = value_at(wk, &m->value[v], pm, &r, wk->pdd);
+	}
 }
 
 /* the points task * chunk ... of the block's runs in their order */
@@ -462,6 +464,8 @@ int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, 
 			j.need_dd_drive = 1;
 		if (mi->drive && vsx_metric_peak(values[v].metric))
 			j.peaks = 1;
+		if (!batched(&values[v]))
+			j.single[j.nsingle++] = v;
 	}
 	j.last = -1;
 	j.suffix = 1;

@@ -1,5 +1,6 @@
 #include <math.h>
 #include <pthread.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -352,8 +353,10 @@ void vsx_power_avg_many(const vsx_power *w, const vsx_power_model *m, int count,
 	int lanes = w->sym == SYM_QUARTER && w->n / w->sym >= ABS_NLOC;
 	for (int k0 = 0; k0 < count; k0 += POWER_LANES) {
 		double cd[6 * POWER_LANES], c[4], d[2], v[POWER_LANES];
-		int nk = count - k0 < POWER_LANES ? count - k0 : POWER_LANES, done = 0;
-		for (int l = 0; l < POWER_LANES; l++) {
+		int nk = count - k0 < POWER_LANES ? count - k0 : POWER_LANES;
+		uint64_t done = 0;
+		/* up to the widest vector's multiple: the lanes past nk copy a point */
+		for (int l = 0; l < (nk + POWER_WIDEST - 1) / POWER_WIDEST * POWER_WIDEST; l++) {
 			double *x = cd + l;
 			coefficients(&m[k0 + (l < nk ? l : 0)], c, d);
 			x[0] = c[0];

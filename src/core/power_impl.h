@@ -3,6 +3,8 @@
 #ifndef VSX_POWER_IMPL_H
 #define VSX_POWER_IMPL_H
 
+#include <stdint.h>
+
 #include "vsx/fft.h"
 #include "vsx/power.h"
 
@@ -42,7 +44,8 @@ void vsx_power_coefficients(const vsx_power_model *m, double c[4], double d[2]);
  * lanes past n copies of a point) of a quarter-wave trajectory, where
  * the samples show that absint would place no root; returns the mask of
  * the lanes set in out */
-#define POWER_LANES 8
-int power_lanes(const vsx_power *w, const double *cd, int n, double *out);
+#define POWER_LANES 64
+#define POWER_WIDEST 8 /* doubles in the widest vector */
+uint64_t power_lanes(const vsx_power *w, const double *cd, int n, double *out);
 
 #endif

@@ -1,13 +1,14 @@
-/* The mean |P| of POWER_LANES stiffness points at once, one a vector
- * lane, where absint would find no root to place: the quarter-wave case
- * in which A (tau_i) runs from its zero at t = 0 with one sign and
- * monotone magnitude to T/4, B (q_i') falls from positive values to its
- * zero at T/4, and neither end's slope hides a root. Then absint's only
- * root is A's at sample 0 (when A < 0 after it), where F is 0, its sum is
- * sym |F(m)|, and it keeps it unless the rounding of F is too large
- * (ABS_EXACT_TOL). Each lane does absint's and power.c's arithmetic in
- * their order, so the values are theirs to the bit at every vector width;
- * the other lanes go to absint. */
+/* The mean |P| of up to POWER_LANES stiffness points, as many at once as
+ * a vector holds, one a lane, where absint would find no root to place:
+ * the quarter-wave case in which A (tau_i) runs from its zero at t = 0
+ * with one sign and monotone magnitude to T/4, B (q_i') runs with one
+ * sign and falling magnitude to its zero at T/4, and neither end's slope
+ * hides a root. Then absint's only roots are A's at sample 0 (when A < 0
+ * after it), where F is 0, and B's at T/4 (when B < 0 before it, placed
+ * there exactly), where F is F(m); its sum is sym |F(m)|, and it keeps it
+ * unless the rounding of F is too large (ABS_EXACT_TOL). Each lane does
+ * absint's and power.c's arithmetic in their order, so the values are
+ * theirs to the bit at every vector width; the other lanes go to absint. */
 #include <float.h>
 #include <stdatomic.h>
 #include <stdint.h>
@@ -66,7 +67,7 @@ int vsx_power_simd(int want)
 	return l;
 }
 
-int power_lanes(const vsx_power *w, const double *cd, int n, double *out)
+uint64_t power_lanes(const vsx_power *w, const double *cd, int n, double *out)
 {
 	int l = atomic_load_explicit(&level, memory_order_relaxed);
 	if (l == VSX_SIMD_BEST)
