@@ -251,16 +251,24 @@ static int make_runs(job *j)
 	return 0;
 }
 
-/* a value computed for a batch of points at once */
+/* how a batch of points has a value: p_avg computed for all at once,
+ * the direct drive's power the trajectory's; 0: point by point */
+enum { BATCH_AVG = 1, BATCH_DD };
+
 static int batched(const vsx_map_value *v)
 {
-	return v->metric == VSX_MET_P_AVG && !v->direct;
+	vsx_metric k = v->metric;
+	if (vsx_metric_table[k].drive)
+		return 0;
+	if (k == VSX_MET_P_AVG)
+		return v->direct ? BATCH_DD : BATCH_AVG;
+	return k == VSX_MET_P_DD ? BATCH_DD : 0;
 }
 
-/* one value at one point: the drive's from r (the springs) or wk->dd
- * (the direct drive), the paper's from the power module */
+/* one value at one point but the batch's: the drive's from r (the
+ * springs) or wk->dd (the direct drive), the peak from the power module */
 static double value_at(const worker *wk, const vsx_map_value *v, const vsx_power_model *pm,
-		       const vsx_drive_result *r, double pdd)
+		       const vsx_drive_result *r)
 {
 	vsx_metric k = v->metric;
 	if (vsx_metric_table[k].drive) {
@@ -268,8 +276,6 @@ static double value_at(const worker *wk, const vsx_map_value *v, const vsx_power
 			return vsx_metric_get(k == VSX_MET_P_DD_ELEC ? VSX_MET_P_ELEC : k, NULL, &wk->dd);
 		return vsx_metric_get(k, NULL, r);
 	}
-	if (k == VSX_MET_P_DD || (k == VSX_MET_P_AVG && v->direct))
-		return pdd;
 	if (v->direct)
 		return NAN; /* the direct drive's peak power: not kept */
 	vsx_power_result pr;
@@ -291,18 +297,21 @@ static void prepare(worker *wk, const vsx_params *p, size_t combo)
 	wk->current = combo;
 }
 
-/* the p_avg of the points waiting into their columns */
+/* the batch's values of the points waiting into their columns */
 static void flush(worker *wk)
 {
 	vsx_map *m = wk->j->m;
 	double *first = NULL;
 	for (int v = 0; v < m->nvalues && wk->npm; v++) {
-		if (!batched(&m->value[v]))
-			continue;
-		if (first)
-			memcpy(m->val[v] + wk->pk, first, sizeof(double) * (size_t)wk->npm);
-		else
-			vsx_power_avg_many(wk->w, wk->pm, wk->npm, wk->scratch, first = m->val[v] + wk->pk);
+		double *col = m->val[v] + wk->pk;
+		int b = batched(&m->value[v]);
+		if (b == BATCH_DD)
+			for (int i = 0; i < wk->npm; i++)
+				col[i] = wk->pdd;
+		else if (b && first)
+			memcpy(col, first, sizeof(double) * (size_t)wk->npm);
+		else if (b)
+			vsx_power_avg_many(wk->w, wk->pm, wk->npm, wk->scratch, first = col);
 	}
 	wk->npm = 0;
 }
@@ -343,7 +352,7 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_
 	}
 	for (int i = 0; i < j->nsingle; i++) {
 		int v = j->single[i];
-		m->val[v][k] = value_at(wk, &m->value[v], pm, &r, wk->pdd);
+		m->val[v][k] = value_at(wk, &m->value[v], pm, &r);
 	}
 }
 
