@@ -317,8 +317,8 @@ static void flush(worker *wk)
 }
 
 /* grid point idx into val[][k], its p_avg by the batch; p holds the
- * point before but in axes from ...; fresh: the direct drive is
- * computed anew */
+ * point's values already in the axes before from; fresh: the direct
+ * drive is computed anew */
 static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_t k, int fresh)
 {
 	job *j = wk->j;
