@@ -53,6 +53,18 @@ void vsx_power_model_from_params(const vsx_params *p, vsx_power_model *m);
 /* scratch: caller-owned, vsx_power_scratch_len(w) doubles; w is only read, so
  * threads can share one prepared w with a scratch each. */
 double vsx_power_avg(const vsx_power *w, const vsx_power_model *m, double *scratch);
+/* vsx_power_avg of m[0 .. count - 1] into out, several at once in vector
+ * lanes: the same values */
+void vsx_power_avg_many(const vsx_power *w, const vsx_power_model *m, int count,
+			double *scratch, double *out);
+/* How vsx_power_avg and vsx_power_avg_many run, for the whole process:
+ * VSX_SIMD_NONE every point through the general search for the roots of
+ * P; the other levels take the points that need no search in vector
+ * lanes of SSE2 (baseline x86-64), AVX2 or AVX-512F, at most the widest
+ * the processor runs; VSX_SIMD_BEST (the default) that widest. Every
+ * level gives the same bits. Returns the level set. */
+enum { VSX_SIMD_NONE = -1, VSX_SIMD_SSE2, VSX_SIMD_AVX2, VSX_SIMD_AVX512, VSX_SIMD_BEST };
+int vsx_power_simd(int level);
 void vsx_power_eval(const vsx_power *w, const vsx_power_model *m, double *scratch,
 		    vsx_power_result *r);
 

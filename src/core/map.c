@@ -179,16 +179,23 @@ typedef struct {
 	double *values[VSX_MAP_MAX_AXES]; /* vsx_axis_value of every index */
 	atomic_size_t next, done;
 	atomic_int cancel;
+	int single[VSX_MAP_MAX_VALUES], nsingle; /* the values not batched */
 	int need_drive;     /* a value of the drive at each point */
 	int need_dd_drive;  /* a drive value of the direct drive */
 	int dd_per_point;   /* the direct drive varies with a stiffness axis (gear_ratio) */
 	int peaks;          /* a peak is asked for */
 } job;
 
+/* points whose p_avg is computed together (vsx_power_avg_many) */
+#define BATCH 64
+
 typedef struct {
 	job *j;
 	vsx_power *w;
 	double *scratch;
+	vsx_power_model pm[BATCH]; /* of the points waiting for their p_avg */
+	size_t pk;                 /* the first one's index in val */
+	int npm;
 	vsx_traj *traj;
 	size_t current;    /* the combination prepared; SIZE_MAX: none */
 	double pdd;        /* of the current combination */
@@ -244,10 +251,24 @@ static int make_runs(job *j)
 	return 0;
 }
 
-/* one value at one point: the drive's from r (the springs) or wk->dd
- * (the direct drive), the paper's from the power module */
+/* how a batch of points has a value: p_avg computed for all at once,
+ * the direct drive's power the trajectory's; 0: point by point */
+enum { BATCH_AVG = 1, BATCH_DD };
+
+static int batched(const vsx_map_value *v)
+{
+	vsx_metric k = v->metric;
+	if (vsx_metric_table[k].drive)
+		return 0;
+	if (k == VSX_MET_P_AVG)
+		return v->direct ? BATCH_DD : BATCH_AVG;
+	return k == VSX_MET_P_DD ? BATCH_DD : 0;
+}
+
+/* one value at one point but the batch's: the drive's from r (the
+ * springs) or wk->dd (the direct drive), the peak from the power module */
 static double value_at(const worker *wk, const vsx_map_value *v, const vsx_power_model *pm,
-		       const vsx_drive_result *r, double pdd)
+		       const vsx_drive_result *r)
 {
 	vsx_metric k = v->metric;
 	if (vsx_metric_table[k].drive) {
@@ -255,10 +276,6 @@ static double value_at(const worker *wk, const vsx_map_value *v, const vsx_power
 			return vsx_metric_get(k == VSX_MET_P_DD_ELEC ? VSX_MET_P_ELEC : k, NULL, &wk->dd);
 		return vsx_metric_get(k, NULL, r);
 	}
-	if (k == VSX_MET_P_DD || (k == VSX_MET_P_AVG && v->direct))
-		return pdd;
-	if (k == VSX_MET_P_AVG)
-		return vsx_power_avg(wk->w, pm, wk->scratch);
 	if (v->direct)
 		return NAN; /* the direct drive's peak power: not kept */
 	vsx_power_result pr;
@@ -280,36 +297,63 @@ static void prepare(worker *wk, const vsx_params *p, size_t combo)
 	wk->current = combo;
 }
 
-/* grid point idx into val[][k]; fresh: the direct drive is computed
- * anew */
-static void run_point(worker *wk, vsx_params *p, const int *idx, size_t k, int fresh)
+/* the batch's values of the points waiting into their columns */
+static void flush(worker *wk)
+{
+	vsx_map *m = wk->j->m;
+	double *first = NULL;
+	for (int v = 0; v < m->nvalues && wk->npm; v++) {
+		double *col = m->val[v] + wk->pk;
+		int b = batched(&m->value[v]);
+		if (b == BATCH_DD)
+			for (int i = 0; i < wk->npm; i++)
+				col[i] = wk->pdd;
+		else if (b && first)
+			memcpy(col, first, sizeof(double) * (size_t)wk->npm);
+		else if (b)
+			vsx_power_avg_many(wk->w, wk->pm, wk->npm, wk->scratch, first = col);
+	}
+	wk->npm = 0;
+}
+
+/* grid point idx into val[][k], its p_avg by the batch; p holds the
+ * point's values already in the axes before from; fresh: the direct
+ * drive is computed anew */
+static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_t k, int fresh)
 {
 	job *j = wk->j;
 	vsx_map *m = j->m;
-	for (int a = 0; a < m->naxes; a++)
+	for (int a = from; a < m->naxes; a++)
 		vsx_param_put_double(p, m->axis[a].key, j->values[a][idx[a]]);
-	size_t combo = combo_of(j, idx);
+	size_t combo = from <= j->last || wk->current == SIZE_MAX ? combo_of(j, idx) : wk->current;
+	if (combo != wk->current || wk->npm == BATCH || (wk->npm && wk->pk + (size_t)wk->npm != k))
+		flush(wk);
 	if (combo != wk->current) {
 		prepare(wk, p, combo);
 		fresh = 1;
 	}
-	vsx_power_model pm;
-	vsx_power_model_from_params(p, &pm);
+	if (!wk->npm)
+		wk->pk = k;
+	vsx_power_model *pm = &wk->pm[wk->npm++];
+	vsx_power_model_from_params(p, pm);
 	vsx_drive dr;
 	vsx_drive_result r;
-	vsx_drive_from_params(p, &dr);
+	if (j->need_drive || j->need_dd_drive)
+		vsx_drive_from_params(p, &dr);
 	void (*eval)(const vsx_power *, const vsx_power_model *, const vsx_drive *, double *,
 		     vsx_drive_result *) = j->peaks ? vsx_drive_eval_model : vsx_drive_eval_means;
 	if (j->need_drive)
-		eval(wk->w, &pm, &dr, wk->scratch, &r);
+		eval(wk->w, pm, &dr, wk->scratch, &r);
 	if (j->need_dd_drive && (fresh || j->dd_per_point)) {
 		vsx_power_model dm;
-		vsx_drive_direct(&pm, &dm);
+		vsx_drive_direct(pm, &dm);
 		eval(wk->w, &dm, &dr, wk->scratch, &wk->dd);
 		wk->dd.p_dd_elec = wk->dd.p_elec;
 	}
-	for (int v = 0; v < m->nvalues; v++)
-		m->val[v][k] = value_at(wk, &m->value[v], &pm, &r, wk->pdd);
+	for (int i = 0; i < j->nsingle; i++) {
+		int v = j->single[i];
+		m->val[v][k] = value_at(wk, &m->value[v], pm, &r);
+	}
 }
 
 /* the points task * chunk ... of the block's runs in their order */
@@ -332,12 +376,14 @@ static void run_task(worker *wk, size_t task)
 		index_of(m, 0, j->last + 1, ru->o, idx);
 		index_of(m, j->last + 1, m->naxes, s, idx);
 		for (size_t s_at = s; s < s1; s++, pos++) {
+			int a = 0;
 			if (s > s_at) /* the next point: an odometer, the last axis fastest */
-				for (int a = m->naxes - 1; a > j->last && ++idx[a] == m->axis[a].n; a--)
+				for (a = m->naxes - 1; a > j->last && ++idx[a] == m->axis[a].n; a--)
 					idx[a] = 0;
-			run_point(wk, &p, idx, ru->o * j->suffix + s - m->first, pos == p0);
+			run_point(wk, &p, idx, a, ru->o * j->suffix + s - m->first, pos == p0);
 		}
 	}
+	flush(wk);
 }
 
 static void *work(void *arg)
@@ -427,6 +473,8 @@ int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, 
 			j.need_dd_drive = 1;
 		if (mi->drive && vsx_metric_peak(values[v].metric))
 			j.peaks = 1;
+		if (!batched(&values[v]))
+			j.single[j.nsingle++] = v;
 	}
 	j.last = -1;
 	j.suffix = 1;
