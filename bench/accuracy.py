@@ -18,17 +18,32 @@ the period. The integral of P between consecutive zeros is a sum of
 zeros), exact to rounding for these band-limited signals; p_avg is the
 sum of their magnitudes over the period.
 
+The drive's means (docs/model.md#drive), where TABLE has their columns
+(p_pos_w p_elec_w p_joule_w tau_rms_nm i_rms_a p_dd_elec_w): tau_a = tau_i
++ tau_fric sign(q_i') + d_fric q_i', P_a = tau_a q_i', g = 1/eta where P_a
+>= 0 and eta where P_a < 0, I = g tau_a / (k_t n), P_e = (R_a I + k_t n
+q_i') I. The breakpoints are the zeros, found as above, of every variant of
+the functions whose signs change the integrand: q_i', tau_i + d_fric q_i'
++- tau_fric, and c g (tau_i + d_fric q_i' +- tau_fric) + q_i' (c = R_a /
+(k_t n)^2, g = 1/eta or eta; P_e = g tau_a (c g tau_a + q_i')); a zero of a
+variant that is not in force only adds a harmless cut. On each piece
+between consecutive cuts and samples the signs are those at its midpoint,
+and the integrands are smooth there: Gauss-Legendre as above.
+
 usage: accuracy.py TABLE TOPOLOGY [--stride K] [--harmonics AMP/PH,...]
-                   [--freq HZ]
+                   [--freq HZ] [--drive KEY=VALUE,...]
+--drive: the drive's keys gear_ratio eta_gear k_t R_a regen tau_fric
+d_fric (vsx's defaults otherwise; a gear_ratio column overrides).
 Prints the worst and median relative error of p_avg_w (and p_dd_w) over
-every K-th row of TABLE and the row of the worst; exit status 0.
+every K-th row of TABLE and the row of the worst, and the worst of each
+drive mean present; exit status 0.
 """
 import sys
 
 import numpy as np
 
 M_O, GRAV, L, I_O, I_I = 6.81, 9.81, 0.35, 0.93, 1.15
-N = 4096
+N = int(__import__("os").environ.get("ACC_N", "4096"))
 GX, GW = np.polynomial.legendre.leggauss(8)
 
 
@@ -137,9 +152,76 @@ def reference(tr, topology, ks, kpi, kpo):
     return abs_integral(tr, fa, fb, tr.T) / tr.T, abs_integral(tr, tau, qd, tr.T) / tr.T
 
 
+DRIVE = {"gear_ratio": 50.0, "eta_gear": 0.75, "k_t": 0.231, "R_a": 0.844, "regen": 0.0,
+         "tau_fric": 0.0, "d_fric": 0.0}
+DRIVE_KEYS = ("p_pos_w", "p_elec_w", "p_joule_w", "tau_rms_nm", "i_rms_a", "p_dd_elec_w")
+
+
+def piecewise_integrals(fs, integrand, T):
+    """integrals over [0, T) of integrand(t) -> array of values, a smooth
+    function on each piece between the zeros of the functions fs"""
+    h = T / N
+    z = np.concatenate([zeros(f, 0.0, h) for f in fs])
+    z = z[(z > 0) & (z < T)]
+    edges = np.unique(np.concatenate([h * np.arange(N + 1), z]))
+    a, b = edges[:-1], edges[1:]
+    mid, half = 0.5 * (a + b), 0.5 * (b - a)
+    nodes = mid[:, None] + half[:, None] * GX[None, :]
+    vals = integrand(nodes, mid)  # (k, pieces, 8)
+    return (vals * GW[None, None, :] * half[None, :, None]).sum(axis=(1, 2))
+
+
+def drive_means(tr, c, d, dr):
+    """p_pos, p_elec, p_joule, tau_rms, i_rms of the drive dr (DRIVE's keys)"""
+    n, eta, kt, R = dr["gear_ratio"], dr["eta_gear"], dr["k_t"], dr["R_a"]
+    tf, df, regen = dr["tau_fric"], dr["d_fric"], dr["regen"]
+    cR = R / (kt * n) ** 2
+
+    def sig(t):
+        ti, qi = tr.basis(t)
+        tau = c[0] * ti[0] + c[1] * ti[1] + c[2] * ti[2] + c[3] * ti[3]
+        return tau, d[0] * qi[0] + d[1] * qi[1]
+
+    fs = [lambda t: sig(t)[1]]
+    for s in (1.0, -1.0):
+        fs.append(lambda t, s=s: (lambda x: x[0] + df * x[1] + tf * s)(sig(t)))
+        for g in (1 / eta, eta):
+            fs.append(lambda t, s=s, g=g:
+                      (lambda x: cR * g * (x[0] + df * x[1] + tf * s) + x[1])(sig(t)))
+
+    def integrand(t, mid):
+        tau, v = sig(t)
+        tm, vm = sig(mid)
+        sv = np.where(vm > 0, 1.0, np.where(vm < 0, -1.0, 0.0))[:, None]
+        ta = tau + df * v + tf * sv
+        tam = (tm + df * vm + tf * sv[:, 0])[:, None]
+        g = np.where(tam * vm[:, None] >= 0, 1 / eta, eta)
+        pa = ta * v
+        pe = g * ta * (cR * g * ta + v)
+        pem = (g * tam * (cR * g * tam + vm[:, None]))
+        return np.array([np.where(tam * vm[:, None] > 0, pa, 0.0),
+                         np.where(pem > 0, pe, regen * pe),
+                         cR * g * g * ta * ta, ta * ta, g * g * ta * ta])
+
+    pp, pe, pj, t2, g2 = piecewise_integrals(fs, integrand, tr.T) / tr.T
+    return pp, pe, pj, np.sqrt(t2), np.sqrt(g2) / (kt * n)
+
+
+def drive_reference(tr, topology, ks, kpi, kpo, dr, keys):
+    """the reference of each drive key in keys"""
+    out = {}
+    if any(k != "p_dd_elec_w" for k in keys):
+        c, d = coefficients(topology, ks, kpi, kpo)
+        m = drive_means(tr, c, d, dr)
+        out.update(zip(DRIVE_KEYS[:5], m))
+    if "p_dd_elec_w" in keys:
+        out["p_dd_elec_w"] = drive_means(tr, (I_I, 0.0, 1.0, 0.0), (1.0, 0.0), dr)[1]
+    return out
+
+
 def main(argv):
     path, topology = argv[0], argv[1]
-    stride, harm, freq = 1, [(10.0, 0.0)], 2.5
+    stride, harm, freq, dr = 1, [(10.0, 0.0)], 2.5, dict(DRIVE)
     i = 2
     while i < len(argv):
         if argv[i] == "--stride":
@@ -151,6 +233,12 @@ def main(argv):
                 harm.append((float(ap[0]), float(ap[1]) if len(ap) > 1 else 0.0))
         elif argv[i] == "--freq":
             freq = float(argv[i + 1])
+        elif argv[i] == "--drive":
+            for e in argv[i + 1].split(","):
+                k, v = e.split("=")
+                if k not in dr:
+                    sys.exit("accuracy.py: unknown drive key " + k)
+                dr[k] = float(v)
         else:
             sys.exit("accuracy.py: unknown option " + argv[i])
         i += 2
@@ -158,27 +246,43 @@ def main(argv):
         names = f.readline().split()
     tab = np.loadtxt(path, skiprows=1, ndmin=2)[::stride]
     col = {n: k for k, n in enumerate(names)}
+    dkeys = [k for k in DRIVE_KEYS if k in col]
+    axes = [n for n in names if n in ("k_s", "k_pi", "k_po", "k_p", "gear_ratio")]
     tr = Traj(harm, freq)
     worst, wrow, errs, errs_dd = 0.0, None, [], []
+    derr = {k: (0.0, None) for k in dkeys}
     for row in tab:
         get = lambda k, dflt=50.0: row[col[k]] if k in col else dflt
         kpo = get("k_p") if topology == "pea" else get("k_po")
-        ref, ref_dd = reference(tr, topology, get("k_s"), get("k_pi"), kpo)
-        e = abs(row[col["p_avg_w"]] / ref - 1)
-        errs.append(e)
-        if "p_dd_w" in col:
-            errs_dd.append(abs(row[col["p_dd_w"]] / ref_dd - 1))
-        if e >= worst:
-            worst, wrow = e, (row, ref)
-    errs = np.array(errs)
-    r, ref = wrow
-    where = " ".join("%s=%g" % (n, r[col[n]]) for n in names[:-2] if n in col)
-    print("p_avg_w: worst relative error %.2g at %s (vsx %.17g, reference %.17g); median %.2g; "
-          "%.2f %% of %d points above 1e-10"
-          % (worst, where, r[col["p_avg_w"]], ref, np.median(errs),
-             100 * np.mean(errs > 1e-10), len(errs)))
+        where = " ".join("%s=%g" % (n, row[col[n]]) for n in axes)
+        if "p_avg_w" in col:
+            ref, ref_dd = reference(tr, topology, get("k_s"), get("k_pi"), kpo)
+            e = abs(row[col["p_avg_w"]] / ref - 1)
+            errs.append(e)
+            if "p_dd_w" in col:
+                errs_dd.append(abs(row[col["p_dd_w"]] / ref_dd - 1))
+            if e >= worst:
+                worst, wrow = e, (row[col["p_avg_w"]], ref, where)
+        if dkeys:
+            if "gear_ratio" in col:
+                dr["gear_ratio"] = row[col["gear_ratio"]]
+            rd = drive_reference(tr, topology, get("k_s"), get("k_pi"), kpo, dr, dkeys)
+            for k in dkeys:
+                e = abs(row[col[k]] / rd[k] - 1) if rd[k] != 0 else abs(row[col[k]])
+                if e >= derr[k][0]:
+                    derr[k] = (e, (row[col[k]], rd[k], where))
+    if errs:
+        errs = np.array(errs)
+        v, ref, where = wrow
+        print("p_avg_w: worst relative error %.2g at %s (vsx %.17g, reference %.17g); median "
+              "%.2g; %.2f %% of %d points above 1e-10"
+              % (worst, where, v, ref, np.median(errs), 100 * np.mean(errs > 1e-10), len(errs)))
     if errs_dd:
         print("p_dd_w: worst relative error %.2g" % max(errs_dd))
+    if dkeys:
+        print("drive means, worst relative error over %d points: " % len(tab) +
+              "; ".join("%s %.2g (vsx %.17g, reference %.17g at %s)" % ((k, derr[k][0]) + derr[k][1])
+                        for k in dkeys))
 
 
 if __name__ == "__main__":

@@ -107,11 +107,16 @@ vsx_power *vsx_power_alloc(int n)
 	ok &= (w->phi_dd = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
 	for (int b = 0; b < NBASIS; b++)
 		ok &= (w->ser[b] = malloc(sizeof(double) * (size_t)n)) != NULL;
-	for (int k = 0; k < NSQ_TT + NSQ_QQ + 6; k++)
-		ok &= (w->phi_sq[k] = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
+	ok &= (w->cos_i = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
+	ok &= (w->sin_i = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
 	ok &= (w->dd_buf = malloc(sizeof(double) * (size_t)vsx_power_scratch_len(w))) != NULL;
-	if (ok)
+	if (ok) {
 		layout(w, w->dd_buf, &w->ddA, &w->ddB, &w->ddP, &w->dd_flags, &w->dd_work);
+		for (int i = 0; i <= n; i++) {
+			w->cos_i[i] = cos(2 * M_PI * i / n);
+			w->sin_i[i] = sin(2 * M_PI * i / n);
+		}
+	}
 	if (!ok) {
 		vsx_power_free(w);
 		return NULL;
@@ -132,8 +137,8 @@ void vsx_power_free(vsx_power *w)
 	free(w->phi_dd);
 	for (int b = 0; b < NBASIS; b++)
 		free(w->ser[b]);
-	for (int k = 0; k < NSQ_TT + NSQ_QQ + 6; k++)
-		free(w->phi_sq[k]);
+	free(w->cos_i);
+	free(w->sin_i);
 	free(w->dd_buf);
 	free(w);
 }
@@ -214,22 +219,6 @@ void vsx_power_prepare(vsx_power *w, const vsx_traj *tr, double freq_hz, double 
 			antiderivative_of_product(w, w->x[TI_BASIS[j]], w->x[QI_BASIS[k]], omega,
 						  w->phi[j][k]);
 	antiderivative_of_product(w, w->x[T0], w->x[Q1], omega, w->phi_dd);
-	/* for the drive: tau_i^2, q_i'^2, tau_i and q_i' */
-	int k = 0;
-	for (int j = 0; j < 4; j++)
-		for (int l = j; l < 4; l++)
-			antiderivative_of_product(w, w->x[TI_BASIS[j]], w->x[TI_BASIS[l]], omega,
-						  w->phi_sq[k++]);
-	for (int j = 0; j < 2; j++)
-		for (int l = j; l < 2; l++)
-			antiderivative_of_product(w, w->x[QI_BASIS[j]], w->x[QI_BASIS[l]], omega,
-						  w->phi_sq[k++]);
-	for (int j = 0; j < 6; j++) {
-		memcpy(vsx_fft_input(w->fft), w->x[j < 4 ? TI_BASIS[j] : QI_BASIS[j - 4]],
-		       sizeof(double) * (size_t)n);
-		vsx_fft_execute(w->fft);
-		vsx_fft_antiderivative(w->fft, omega, w->phi_sq[k++]);
-	}
 	series(w);
 	for (int j = 0; j < 4; j++)
 		for (int l = 0; l < 2; l++)

@@ -10,7 +10,6 @@
 enum { Q0, Q1, Q2, T0, T1, T2, NBASIS };
 /* tau_i = c0 q'' + c1 tau'' + c2 tau + c3 q (TI basis Q2 T2 T0 Q0);
  * q_i' = d0 q' + d1 tau' (QI basis Q1 T1); vsx_power_coefficients */
-enum { NSQ_TT = 10, NSQ_QQ = 3 };
 
 struct vsx_power {
 	int n;
@@ -19,9 +18,6 @@ struct vsx_power {
 	double *x[NBASIS];  /* n samples each */
 	double *phi[4][2];  /* antiderivative of TI_BASIS[j] * QI_BASIS[k], n+1 */
 	double phimax[4][2]; /* max |phi[j][k]| */
-	/* antiderivatives of TI_j TI_l (j <= l, row by row), QI_j QI_l,
-	 * then of TI_0..3 and QI_0..1 alone: n+1 each */
-	double *phi_sq[NSQ_TT + NSQ_QQ + 6];
 	double *phi_dd;     /* antiderivative of tau_o q_o' */
 	double *dd_buf;     /* tau_o, q_o', their product: padded, and flags */
 	double *ddA, *ddB, *ddP;
@@ -33,6 +29,7 @@ struct vsx_power {
 	 * coefficients (absint's exact roots and integrals) */
 	double *ser[NBASIS];
 	int nser;
+	double *cos_i, *sin_i; /* cos and sin of 2 pi i / n, i = 0 .. n */
 };
 
 void vsx_power_coefficients(const vsx_power_model *m, double c[4], double d[2]);
