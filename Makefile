@@ -182,4 +182,4 @@ clean:
 # the power kernel's sample loops are worth vectorising: GCC's flags,
 # each only where $(CC) takes it (clang lacks the cost model's)
 VECT_FLAGS = $(call cc_flag,-ftree-vectorize) $(call cc_flag,-fvect-cost-model=dynamic)
-$(B)/src/core/power.o: ALL_CFLAGS += $(VECT_FLAGS)
+$(B)/src/core/power.o $(B)/src/core/drive_sig.o: ALL_CFLAGS += $(VECT_FLAGS)

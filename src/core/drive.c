@@ -24,6 +24,7 @@ typedef struct {
 typedef struct {
 	const vsx_drive *dr;
 	double cR;          /* R_a / (k_t n)^2 */
+	double g[2];        /* g where P_a >= 0 and where P_a < 0 */
 	dlin var[NVAR];     /* the sign functions (variant) */
 } model;
 
@@ -34,7 +35,7 @@ static double sgn(double x)
 
 static double run_g(const model *md, double sv, double sh)
 {
-	return sv * sh >= 0 ? 1 / md->dr->eta : md->dr->eta;
+	return md->g[sv * sh < 0];
 }
 
 /* the variants: q_i'; tau_a for sv = 1, -1; f_e for each (sv, sh) */
@@ -52,6 +53,8 @@ static void model_init(model *md, const vsx_drive *dr)
 {
 	md->dr = dr;
 	md->cR = dr->R / (dr->k_t * dr->n * dr->k_t * dr->n);
+	md->g[0] = 1 / dr->eta;
+	md->g[1] = dr->eta;
 	md->var[0] = (dlin){ 0, 1, 0 };
 	for (int a = 0; a < 2; a++) {
 		double sv = a ? -1 : 1;
@@ -148,9 +151,11 @@ static int sweep(const dsig *s, const model *md, run *out, int max)
 			}
 			if (which < 0)
 				break;
+			double phi[NB], tv[2];
+			dsig_phi(s, i + cut, phi, tv);
 			if (nr < max) {
 				out[nr] = (run){ start, i + cut, sv, sh, se, { 0 } };
-				dsig_phi(s, i + cut, out[nr++].phi_b);
+				memcpy(out[nr++].phi_b, phi, sizeof phi);
 			}
 			start = i + cut;
 			if (which == 0)
@@ -160,11 +165,9 @@ static int sweep(const dsig *s, const model *md, run *out, int max)
 			else
 				se = -se;
 			/* what the new signs make of the functions at the root */
-			double tau[3], v[3];
-			dsig_at(s, i + cut, 0, tau, v);
 			funcs(sv, sh, var);
 			for (int k = 0; k < 3; k++)
-				y[k] = lin_of(&md->var[var[k]], tau[0], v[0]);
+				y[k] = lin_of(&md->var[var[k]], tv[0], tv[1]);
 			/* the function that crossed: on its new side; those that
 			 * did not and are the same functions still (q_i', and
 			 * tau_a after f_e): on their side, whatever the rounding
@@ -177,7 +180,7 @@ static int sweep(const dsig *s, const model *md, run *out, int max)
 			if (which != 1 && (y[1] < 0) != (sh < 0) && y[1] != 0) {
 				sh = -sh;
 				funcs(sv, sh, var);
-				y[2] = lin_of(&md->var[var[2]], tau[0], v[0]);
+				y[2] = lin_of(&md->var[var[2]], tv[0], tv[1]);
 			}
 			if (which != 2)
 				se = y[2] < 0 ? -1 : 1;
@@ -186,7 +189,7 @@ static int sweep(const dsig *s, const model *md, run *out, int max)
 	}
 	if (nr < max) {
 		out[nr] = (run){ start, end, sv, sh, se, { 0 } };
-		dsig_phi(s, end, out[nr++].phi_b);
+		dsig_phi_end(s, out[nr++].phi_b);
 	}
 	return nr;
 }
@@ -200,7 +203,8 @@ static void run_sums(const model *md, const run *ru, const double pa[NB], sums *
 		B[k] = ru->phi_b[k] - pa[k];
 	double f0 = dr->tau_fric * ru->sv, g = run_g(md, ru->sv, ru->sh);
 	/* tau_a = X + f0; an integral of a square, whatever the rounding */
-	double ta2 = fmax(0, B[BXX] + 2 * f0 * B[BX] + f0 * f0 * B[B1]);
+	double ta2 = B[BXX] + 2 * f0 * B[BX] + f0 * f0 * B[B1];
+	ta2 = ta2 > 0 ? ta2 : 0;
 	double tav = B[BXV] + f0 * B[BV];
 	/* P_e = g tau_a (cR g tau_a + q_i') */
 	double pe = md->cR * g * g * ta2 + g * tav, spe = ru->sh * ru->se;
@@ -243,7 +247,11 @@ int vsx_drive_scratch_len(const vsx_power *w)
 static run *signals(dsig *s, const vsx_power *w, const model *md, const double c[4],
 		    const double d[2], int half, double *scratch)
 {
-	dsig_init(s, w, c, d, md->var, md->dr->d_fric, half, scratch);
+	/* where P_a >= 0, f_e has the sign of tau_a and q_i' (no zero of
+	 * its own to look for) */
+	unsigned motoring = 1u << var_e(1, 1) | 1u << var_e(-1, -1);
+	dsig_init(s, w, c, d, md->var, motoring, md->dr->d_fric, md->dr->tau_fric != 0, half,
+		  scratch);
 	return (run *)(scratch + dsig_scratch_len(w));
 }
 

@@ -33,7 +33,7 @@ static void angle(const dsig *s, double t, double *c, double *sn)
 	int n = s->n;
 	if (!(t >= 0 && t <= n))
 		t -= floor(t / n) * n;
-	int i = (int)floor(t + 0.5);
+	int i = (int)(t + 0.5);
 	if (i > n)
 		i = n;
 	double p = 2 * M_PI * (t - i) / n, p2 = p * p;
@@ -89,28 +89,34 @@ void dsig_at(const dsig *s, double t, int nder, double tau[3], double v[3])
 	}
 }
 
-/* the value and derivative (sample units) at t of the series fa, fb
- * plus g */
+/* the value and first two derivatives (sample units) at t of the
+ * series fa, fb plus g */
 static double lin_val(const dsig *s, const double *fa, const double *fb, double g, double t,
-		      double *dy)
+		      double d[2])
 {
-	double c1, s1, ck, sk, cr, sr, y = g, d = 0;
+	double c1, s1, ck, sk, cr, sr, y = g, d1 = 0, d2 = 0;
 	angle(s, t, &c1, &s1);
 	start_step(s, c1, s1, &ck, &sk, &cr, &sr);
-	for (int j = 0; j < s->nh; j++) {
-		double k = s->k0 + j * s->step;
-		y += fa[j] * ck + fb[j] * sk;
-		d += k * (fb[j] * ck - fa[j] * sk);
+	double k = s->k0, step = s->step;
+	for (int j = 0; j < s->nh; j++, k += step) {
+		double yc = fa[j] * ck + fb[j] * sk;
+		y += yc;
+		d1 += k * (fb[j] * ck - fa[j] * sk);
+		d2 -= k * k * yc;
 		double cn = ck * cr - sk * sr;
 		sk = sk * cr + ck * sr;
 		ck = cn;
 	}
-	*dy = 2 * M_PI / s->n * d;
+	double dth = 2 * M_PI / s->n;
+	d[0] = dth * d1;
+	d[1] = dth * dth * d2;
 	return y;
 }
 
-/* safeguarded Newton from the secant's root; the bracket [a, b] keeps
- * the side of ylo */
+/* Halley's method from the secant's root, safeguarded: the bracket
+ * [a, b] keeps the side of ylo; done when the step is below 1e-14, or
+ * below 1e-6 and a hundredth of the one before (cubic convergence: the
+ * error after it is far below 1e-14) */
 double dsig_root(const dsig *s, const dlin *f, int i, double lo, double ylo, double yhi)
 {
 	double *fa = s->work, *fb = s->work + s->nh;
@@ -118,56 +124,85 @@ double dsig_root(const dsig *s, const dlin *f, int i, double lo, double ylo, dou
 		fa[j] = f->a * s->ta[j] + f->b * s->va[j];
 		fb[j] = f->a * s->tb[j] + f->b * s->vb[j];
 	}
-	double a = lo, b = 1, u = lo + (1 - lo) * ylo / (ylo - yhi);
+	double a = lo, b = 1, u = lo + (1 - lo) * ylo / (ylo - yhi), last = 1;
 	if (!(u > lo && u < 1))
 		u = 0.5 * (lo + 1);
 	for (int it = 0; it < 100; it++) {
-		double dy, y = lin_val(s, fa, fb, f->g, i + u, &dy);
+		double d[2], y = lin_val(s, fa, fb, f->g, i + u, d);
 		if (y == 0)
 			return u;
 		if ((y < 0) == (ylo < 0))
 			a = u;
 		else
 			b = u;
-		double un = dy != 0 ? u - y / dy : 0.5 * (a + b);
+		double den = 2 * d[0] * d[0] - y * d[1];
+		double un = den != 0 ? u - 2 * y * d[0] / den : 0.5 * (a + b);
 		if (!(un > a && un < b))
 			un = 0.5 * (a + b);
-		if (fabs(un - u) <= 1e-14)
+		double step = fabs(un - u);
+		if (step <= 1e-14 || (step <= 1e-6 && step <= 0.01 * last))
 			return un;
+		last = step;
 		u = un;
 	}
 	return u;
 }
 
-void dsig_phi(const dsig *s, double t, double out[NB])
+void dsig_phi(const dsig *s, double t, double out[NB], double tv[2])
 {
-	double c1, s1, ck, sk, cr, sr, acc[4] = { 0 };
+	double c1, s1, ck, sk, cr, sr;
 	angle(s, t, &c1, &s1);
 	start_step(s, c1, s1, &ck, &sk, &cr, &sr);
 	/* the products' harmonics step, 2 step, ... */
-	double pc = cr, ps = sr;
+	const double *restrict a0 = s->pa[0], *restrict b0 = s->pb[0];
+	const double *restrict a1 = s->pa[1], *restrict b1 = s->pb[1];
+	double xx = 0, xv = 0, pc = cr, ps = sr;
 	for (int j = 1; j < s->np; j++) {
-		acc[0] += s->pa[0][j] * ps - s->pb[0][j] * pc;
-		acc[1] += s->pa[1][j] * ps - s->pb[1][j] * pc;
+		xx += a0[j] * ps - b0[j] * pc;
+		xv += a1[j] * ps - b1[j] * pc;
 		double cn = pc * cr - ps * sr;
 		ps = ps * cr + pc * sr;
 		pc = cn;
 	}
-	/* the signals' from k = 1 */
+	/* the signals' from k = 1, and their values */
+	const double *restrict xa = s->xa, *restrict xb = s->xb, *restrict ua = s->ua;
+	const double *restrict ub = s->ub, *restrict ta = s->ta, *restrict tb = s->tb;
+	const double *restrict va = s->va, *restrict vb = s->vb;
 	int j0 = s->k0 ? 0 : 1;
+	double x = 0, u = 0, tau = j0 ? ta[0] : 0, v = j0 ? va[0] : 0;
 	ck = c1;
 	sk = s1;
 	for (int j = j0; j < s->nh; j++) {
-		acc[2] += s->xa[j] * sk - s->xb[j] * ck;
-		acc[3] += s->ua[j] * sk - s->ub[j] * ck;
+		if (s->lin) {
+			x += xa[j] * sk - xb[j] * ck;
+			u += ua[j] * sk - ub[j] * ck;
+		}
+		tau += ta[j] * ck + tb[j] * sk;
+		v += va[j] * ck + vb[j] * sk;
 		double cn = ck * cr - sk * sr;
 		sk = sk * cr + ck * sr;
 		ck = cn;
 	}
-	double tau = t * s->h;
-	for (int k = 0; k < 4; k++)
-		out[k] = s->mean[k] * tau + s->c0[k] + acc[k];
-	out[B1] = tau;
+	if (tv) {
+		tv[0] = tau;
+		tv[1] = v;
+	}
+	double sec = t * s->h;
+	out[BXX] = s->mean[BXX] * sec + s->c0[BXX] + xx;
+	out[BXV] = s->mean[BXV] * sec + s->c0[BXV] + xv;
+	out[BX] = s->mean[BX] * sec + s->c0[BX] + x;
+	out[BV] = s->mean[BV] * sec + s->c0[BV] + u;
+	out[B1] = sec;
+}
+
+void dsig_phi_end(const dsig *s, double out[NB])
+{
+	/* at T/2 the products' even harmonics are back where they started,
+	 * the signals' odd ones opposite; at T all are */
+	double sec = s->end * s->h, odd = s->k0 ? 2 : 0;
+	for (int k = 0; k < B1; k++)
+		out[k] = s->mean[k] * sec + (k >= BX ? odd * s->c0[k] : 0);
+	out[B1] = sec;
 }
 
 int dsig_next_change(const dsig *s, const int var[3], int from)
@@ -184,23 +219,52 @@ int dsig_next_change(const dsig *s, const int var[3], int from)
 	return s->end;
 }
 
-/* the product x y of two series on the signals' harmonics, on the
- * products' harmonics 0, step, 2 step, ... (np of them) */
-static void convolve(const dsig *s, const double *xa, const double *xb, const double *ya,
-		     const double *yb, double *pa, double *pb)
+/* The product x y of two series on the signals' harmonics k_j, on the
+ * products' harmonics 0, step, 2 step, ... (np of them): the pair (j,
+ * l) gives k_j + k_l (index j + l + k0) and |k_j - k_l| (|j - l|) */
+static void product(const dsig *s, const double *restrict xa, const double *restrict xb,
+		    const double *restrict ya, const double *restrict yb, double *restrict pa,
+		    double *restrict pb)
 {
-	int st = s->step;
-	memset(pa, 0, sizeof(double) * (size_t)s->np);
-	memset(pb, 0, sizeof(double) * (size_t)s->np);
-	for (int j = 0; j < s->nh; j++) {
-		int k = s->k0 + j * st;
-		for (int l = 0; l < s->nh; l++) {
-			int kl = s->k0 + l * st, sum = (k + kl) / st, dif = k - kl;
-			double p = xa[j] * ya[l], q = xb[j] * yb[l], r = xa[j] * yb[l], u = xb[j] * ya[l];
-			pa[sum] += 0.5 * (p - q);
-			pb[sum] += 0.5 * (r + u);
-			pa[abs(dif) / st] += 0.5 * (p + q);
-			pb[abs(dif) / st] += dif >= 0 ? 0.5 * (u - r) : -0.5 * (u - r);
+	int nh = s->nh, k0 = s->k0;
+	for (int m = 0; m < s->np; m++)
+		pa[m] = pb[m] = 0;
+	for (int j = 0; j < nh; j++) {
+		double a = 0.5 * xa[j], b = 0.5 * xb[j];
+		double *restrict ps = pa + j + k0, *restrict qs = pb + j + k0;
+		for (int l = 0; l < nh; l++) {
+			ps[l] += a * ya[l] - b * yb[l];
+			qs[l] += a * yb[l] + b * ya[l];
+		}
+		for (int l = 0; l <= j; l++) {
+			pa[j - l] += a * ya[l] + b * yb[l];
+			pb[j - l] += b * ya[l] - a * yb[l];
+		}
+		for (int l = j + 1; l < nh; l++) {
+			pa[l - j] += a * ya[l] + b * yb[l];
+			pb[l - j] += a * yb[l] - b * ya[l];
+		}
+	}
+}
+
+/* the same for a square, each pair once */
+static void square(const dsig *s, const double *restrict xa, const double *restrict xb,
+		   double *restrict pa, double *restrict pb)
+{
+	int nh = s->nh, k0 = s->k0;
+	for (int m = 0; m < s->np; m++)
+		pa[m] = pb[m] = 0;
+	for (int j = 0; j < nh; j++) {
+		double a = xa[j], b = xb[j];
+		pa[2 * j + k0] += 0.5 * (a * a - b * b);
+		pb[2 * j + k0] += a * b;
+		pa[0] += 0.5 * (a * a + b * b);
+		for (int l = j + 1; l < nh; l++) {
+			double p = a * xa[l], q = b * xb[l], r = a * xb[l], u = b * xa[l];
+			pa[j + l + k0] += p - q;
+			pb[j + l + k0] += r + u;
+			pa[l - j] += p + q;
+			pb[l - j] += r - u;
 		}
 	}
 }
@@ -233,82 +297,108 @@ static void transform(const dsig *s, const vsx_power *w, double dfr, int which, 
 
 /* a series into that of its antiderivative (over k Omega) with its
  * mean apart and the constant that makes it 0 at t = 0 */
-static void antiderivative(const dsig *s, double *a, double *b, int cnt, int k0, int step,
-			   double *mean, double *c0)
+static void antiderivative(const dsig *s, double *restrict a, double *restrict b, int cnt,
+			   int k0, int step, double *mean, double *c0)
 {
-	double om = 2 * M_PI / (s->n * s->h), c = 0;
+	double om = 2 * M_PI / (s->n * s->h), c = 0, k = k0;
+	int j = 0;
 	*mean = 0;
-	for (int j = 0; j < cnt; j++) {
-		int k = k0 + j * step;
-		if (k == 0) {
-			*mean = a[j];
-			a[j] = b[j] = 0;
-			continue;
-		}
-		a[j] /= k * om;
-		b[j] /= k * om;
+	if (k0 == 0) {
+		*mean = a[0];
+		a[0] = b[0] = 0;
+		j = 1;
+		k = step;
+	}
+	for (; j < cnt; j++, k += step) {
+		double r = 1 / (k * om);
+		a[j] *= r;
+		b[j] *= r;
 		c += b[j];
 	}
 	*c0 = c;
 }
 
-static void samples(dsig *s, const vsx_power *w, const double c[4], const double d[2])
+/* tau = c . TI and v = d . QI at samples 0 .. m - 1 */
+static void combine(int m, const double *restrict x0, const double *restrict x1,
+		    const double *restrict x2, const double *restrict x3, const double *restrict q0,
+		    const double *restrict q1, const double c[4], const double d[2],
+		    double *restrict tau, double *restrict v)
 {
-	const double *restrict x0 = w->x[TI[0]], *restrict x1 = w->x[TI[1]];
-	const double *restrict x2 = w->x[TI[2]], *restrict x3 = w->x[TI[3]];
-	const double *restrict q0 = w->x[QI[0]], *restrict q1 = w->x[QI[1]];
-	double *restrict tau = s->tau, *restrict v = s->v;
 	const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], d0 = d[0], d1 = d[1];
-	int upto = s->end < s->n ? s->end + 1 : s->n;
-	for (int i = 0; i < upto; i++) {
+	for (int i = 0; i < m; i++) {
 		tau[i] = c0 * x0[i] + c1 * x1[i] + c2 * x2[i] + c3 * x3[i];
 		v[i] = d0 * q0[i] + d1 * q1[i];
 	}
+}
+
+static void samples(dsig *s, const vsx_power *w, const double c[4], const double d[2])
+{
+	combine(s->end < s->n ? s->end + 1 : s->n, w->x[TI[0]], w->x[TI[1]], w->x[TI[2]],
+		w->x[TI[3]], w->x[QI[0]], w->x[QI[1]], c, d, s->tau, s->v);
 	if (s->end == s->n) {
-		tau[s->n] = tau[0];
-		v[s->n] = v[0];
+		s->tau[s->n] = s->tau[0];
+		s->v[s->n] = s->v[0];
 	}
 }
 
-/* bit i of sg[k]: variant k < 0 at sample i; then chg from them */
-static void masks(dsig *s, const dlin var[NVAR])
+/* bit i of chg[k]: variant k < 0 at sample i, then whether that
+ * changes over segment i; variants that are the same function (no
+ * Coulomb friction) share theirs, those in nomask have none */
+static void masks(dsig *s, const dlin var[NVAR], unsigned nomask)
 {
-	int ns = s->end + 1, nw = words(s->end), i = 0;
-	const double *tau = s->tau, *v = s->v;
-	for (int k = 0; k < NVAR; k++)
-		memset(s->chg[k], 0, sizeof(uint64_t) * (size_t)nw);
-#ifdef __SSE2__
-	__m128d A[NVAR], B[NVAR], G[NVAR];
-	const __m128d zero = _mm_setzero_pd();
+	int ns = s->end + 1, nw = words(s->end), nd = 0;
+	dlin f[NVAR];
+	uint64_t *m[NVAR], *none = NULL;
 	for (int k = 0; k < NVAR; k++) {
-		A[k] = _mm_set1_pd(var[k].a);
-		B[k] = _mm_set1_pd(var[k].b);
-		G[k] = _mm_set1_pd(var[k].g);
-	}
-	for (; i + 2 <= ns; i += 2) {
-		__m128d t = _mm_loadu_pd(tau + i), u = _mm_loadu_pd(v + i);
-		for (int k = 0; k < NVAR; k++) {
-			__m128d y = _mm_add_pd(_mm_add_pd(_mm_mul_pd(A[k], t), _mm_mul_pd(B[k], u)), G[k]);
-			s->chg[k][i >> 6] |= (uint64_t)_mm_movemask_pd(_mm_cmplt_pd(y, zero)) << (i & 63);
+		if (nomask >> k & 1) {
+			if (!none) {
+				none = s->chg[k];
+				memset(none, 0, sizeof(uint64_t) * (size_t)nw);
+			}
+			s->chg[k] = none;
+			continue;
 		}
+		int j = 0;
+		while (j < nd && !(f[j].a == var[k].a && f[j].b == var[k].b && f[j].g == var[k].g))
+			j++;
+		if (j == nd) {
+			f[nd] = var[k];
+			m[nd++] = s->chg[k];
+		}
+		s->chg[k] = m[j];
 	}
+	for (int k = 0; k < nd; k++)
+		for (int w = 0; w < nw; w++) {
+			uint64_t bits = 0;
+			int i = w * 64, top = i + 64 < ns ? i + 64 : ns;
+#ifdef __SSE2__
+			const __m128d zero = _mm_setzero_pd(), A = _mm_set1_pd(f[k].a);
+			const __m128d B = _mm_set1_pd(f[k].b), G = _mm_set1_pd(f[k].g);
+			for (; i + 2 <= top; i += 2) {
+				__m128d t = _mm_loadu_pd(s->tau + i), u = _mm_loadu_pd(s->v + i);
+				__m128d y = _mm_add_pd(_mm_add_pd(_mm_mul_pd(A, t), _mm_mul_pd(B, u)), G);
+				bits |= (uint64_t)_mm_movemask_pd(_mm_cmplt_pd(y, zero)) << (i & 63);
+			}
 #endif
-	for (; i < ns; i++)
-		for (int k = 0; k < NVAR; k++)
-			s->chg[k][i >> 6] |= (uint64_t)(dsig_sample(s, &var[k], i) < 0) << (i & 63);
-	for (int k = 0; k < NVAR; k++) {
-		uint64_t *m = s->chg[k];
+			for (; i < top; i++)
+				bits |= (uint64_t)(dsig_sample(s, &f[k], i) < 0) << (i & 63);
+			m[k][w] = bits;
+		}
+	for (int k = 0; k < nd; k++) {
+		uint64_t *x = m[k];
 		for (int w = 0; w < nw; w++)
-			m[w] ^= (m[w] >> 1) | (w + 1 < nw ? m[w + 1] << 63 : 0);
+			x[w] ^= (x[w] >> 1) | (w + 1 < nw ? x[w + 1] << 63 : 0);
 		/* segments end on belong to no sweep */
-		m[s->end >> 6] &= ~(~0ULL << (s->end & 63));
+		x[s->end >> 6] &= ~(~0ULL << (s->end & 63));
 	}
 }
 
 void dsig_init(dsig *s, const vsx_power *w, const double c[4], const double d[2],
-	       const dlin var[NVAR], double d_fric, int half, double *scratch)
+	       const dlin var[NVAR], unsigned nomask, double d_fric, int lin, int half,
+	       double *scratch)
 {
-	int n = w->n, nser = w->nser;
+	s->lin = lin;
+	int n = w->n, nser = w->nband;
 	s->n = n;
 	s->end = half ? n / 2 : n;
 	s->h = w->T / n;
@@ -339,35 +429,34 @@ void dsig_init(dsig *s, const vsx_power *w, const double c[4], const double d[2]
 	}
 	s->ft = p;
 	samples(s, w, c, d);
-	masks(s, var);
-	int half_n = n / 2;
-	for (int j = 0; j < s->nh; j++) {
-		int k = s->k0 + j * s->step;
-		double a = 0, b = 0;
-		for (int l = 0; l < 4; l++) {
-			a += c[l] * w->ser[TI[l]][k];
-			b += c[l] * w->ser[TI[l]][half_n + k];
-		}
-		s->ta[j] = a;
-		s->tb[j] = b;
-		s->va[j] = d[0] * w->ser[QI[0]][k] + d[1] * w->ser[QI[1]][k];
-		s->vb[j] = d[0] * w->ser[QI[0]][half_n + k] + d[1] * w->ser[QI[1]][half_n + k];
+	masks(s, var, nomask);
+	int hn = n / 2;
+	const double *t0 = w->ser[TI[0]], *t1 = w->ser[TI[1]], *t2 = w->ser[TI[2]];
+	const double *t3 = w->ser[TI[3]], *q0 = w->ser[QI[0]], *q1 = w->ser[QI[1]];
+	for (int j = 0, k = s->k0; j < s->nh; j++, k += s->step) {
+		s->ta[j] = c[0] * t0[k] + c[1] * t1[k] + c[2] * t2[k] + c[3] * t3[k];
+		s->tb[j] = c[0] * t0[hn + k] + c[1] * t1[hn + k] + c[2] * t2[hn + k] + c[3] * t3[hn + k];
+		s->va[j] = d[0] * q0[k] + d[1] * q1[k];
+		s->vb[j] = d[0] * q0[hn + k] + d[1] * q1[hn + k];
 		s->xa[j] = s->ta[j] + d_fric * s->va[j];
 		s->xb[j] = s->tb[j] + d_fric * s->vb[j];
 	}
 	if (s->nh * s->nh <= 2 * n) {
-		convolve(s, s->xa, s->xb, s->xa, s->xb, s->pa[0], s->pb[0]);
-		convolve(s, s->xa, s->xb, s->va, s->vb, s->pa[1], s->pb[1]);
+		square(s, s->xa, s->xb, s->pa[0], s->pb[0]);
+		product(s, s->xa, s->xb, s->va, s->vb, s->pa[1], s->pb[1]);
 	} else {
 		transform(s, w, d_fric, 0, s->pa[0], s->pb[0]);
 		transform(s, w, d_fric, 1, s->pa[1], s->pb[1]);
 	}
-	memcpy(s->ua, s->va, sizeof(double) * (size_t)s->nh);
-	memcpy(s->ub, s->vb, sizeof(double) * (size_t)s->nh);
 	for (int k = 0; k < 2; k++)
 		antiderivative(s, s->pa[k], s->pb[k], s->np, 0, s->step, &s->mean[k], &s->c0[k]);
-	antiderivative(s, s->xa, s->xb, s->nh, s->k0, s->step, &s->mean[BX], &s->c0[BX]);
-	antiderivative(s, s->ua, s->ub, s->nh, s->k0, s->step, &s->mean[BV], &s->c0[BV]);
+	s->mean[BX] = s->mean[BV] = s->c0[BX] = s->c0[BV] = 0;
+	if (s->lin) {
+		memcpy(s->ua, s->va, sizeof(double) * (size_t)s->nh);
+		memcpy(s->ub, s->vb, sizeof(double) * (size_t)s->nh);
+		antiderivative(s, s->xa, s->xb, s->nh, s->k0, s->step, &s->mean[BX], &s->c0[BX]);
+		antiderivative(s, s->ua, s->ub, s->nh, s->k0, s->step, &s->mean[BV], &s->c0[BV]);
+	}
 	s->mean[B1] = 1;
 	s->c0[B1] = 0;
 }

@@ -22,6 +22,7 @@ enum { BXX, BXV, BX, BV, B1, NB };
 
 typedef struct {
 	int n, end;        /* samples a period; the last sample a sweep reaches */
+	int lin;           /* the antiderivatives of X and v too (else 0) */
 	double h;          /* seconds a sample */
 	const double *cos_i, *sin_i; /* of 2 pi i / n */
 	double *tau, *v;   /* samples 0 .. end */
@@ -44,9 +45,12 @@ typedef struct {
 int dsig_scratch_len(const vsx_power *w);
 
 /* tau = c . TI and v = d . QI over [0, T/2] (half: from the half-wave
- * symmetry) or the whole period; var: the sign functions; d_fric: of X */
+ * symmetry) or the whole period; var: the sign functions, those in the
+ * bit set nomask never searched between samples; d_fric: of X; lin:
+ * the antiderivatives of X and v are needed (Coulomb friction) */
 void dsig_init(dsig *s, const vsx_power *w, const double c[4], const double d[2],
-	       const dlin var[NVAR], double d_fric, int half, double *scratch);
+	       const dlin var[NVAR], unsigned nomask, double d_fric, int lin, int half,
+	       double *scratch);
 
 /* sample i (0 <= i <= end) of f */
 static inline double dsig_sample(const dsig *s, const dlin *f, int i)
@@ -66,7 +70,10 @@ void dsig_at(const dsig *s, double t, int nder, double tau[3], double v[3]);
  * 1 yhi, of the other sign; a zero at lo comes back just after lo */
 double dsig_root(const dsig *s, const dlin *f, int i, double lo, double ylo, double yhi);
 
-/* the antiderivatives from 0 to t (sample units, 0 <= t <= n) */
-void dsig_phi(const dsig *s, double t, double out[NB]);
+/* the antiderivatives from 0 to t (sample units, 0 <= t <= n); with
+ * tv, tau and v at t too */
+void dsig_phi(const dsig *s, double t, double out[NB], double tv[2]);
+/* the same at end */
+void dsig_phi_end(const dsig *s, double out[NB]);
 
 #endif

@@ -161,8 +161,22 @@ static double max_abs(const double *x, int n)
 	return m;
 }
 
+/* the last harmonic + 1 of series x (nh cosine, then nh sine
+ * coefficients) above tol of its largest, at least 1 */
+static int band(const double *x, int nh, double tol)
+{
+	double top = 0;
+	for (int k = 0; k < nh; k++)
+		top = fmax(top, fmax(fabs(x[k]), fabs(x[nh + k])));
+	for (int k = nh - 1; k > 0; k--)
+		if (fabs(x[k]) > tol * top || fabs(x[nh + k]) > tol * top)
+			return k + 1;
+	return 1;
+}
+
 /* the basis signals' Fourier series, to the last harmonic any of them
- * has above rounding */
+ * has above rounding; nband: the last of q_o and tau_o above 1e-16 of
+ * their largest (beyond, the derivatives' rounding) */
 static void series(vsx_power *w)
 {
 	int n = w->n, nh = n / 2;
@@ -171,15 +185,12 @@ static void series(vsx_power *w)
 		memcpy(vsx_fft_input(w->fft), w->x[b], sizeof(double) * (size_t)n);
 		vsx_fft_execute(w->fft);
 		vsx_fft_series(w->fft, nh, w->ser[b], w->ser[b] + nh);
-		double top = 0;
-		for (int k = 0; k < nh; k++)
-			top = fmax(top, fmax(fabs(w->ser[b][k]), fabs(w->ser[b][nh + k])));
-		for (int k = nh - 1; k >= w->nser; k--)
-			if (fabs(w->ser[b][k]) > 1e-17 * top || fabs(w->ser[b][nh + k]) > 1e-17 * top) {
-				w->nser = k + 1;
-				break;
-			}
+		int k = band(w->ser[b], nh, 1e-17);
+		if (k > w->nser)
+			w->nser = k;
 	}
+	int bq = band(w->ser[Q0], nh, 1e-16), bt = band(w->ser[T0], nh, 1e-16);
+	w->nband = bq > bt ? bq : bt;
 }
 
 /* Symmetry of the trajectory (see absint.h): half-wave when q_o(t +

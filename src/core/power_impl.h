@@ -28,7 +28,7 @@ struct vsx_power {
 	/* Fourier series of each basis signal: nser cosine then nser sine
 	 * coefficients (absint's exact roots and integrals) */
 	double *ser[NBASIS];
-	int nser;
+	int nser, nband;
 	double *cos_i, *sin_i; /* cos and sin of 2 pi i / n, i = 0 .. n */
 };
 
