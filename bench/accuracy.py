@@ -35,15 +35,16 @@ usage: accuracy.py TABLE TOPOLOGY [--stride K] [--harmonics AMP/PH,...]
 --drive: the drive's keys gear_ratio eta_gear k_t R_a regen tau_fric
 d_fric (vsx's defaults otherwise; a gear_ratio column overrides).
 Prints the worst and median relative error of p_avg_w (and p_dd_w) over
-every K-th row of TABLE and the row of the worst, and the worst of each
-drive mean present; exit status 0.
+every K-th row of TABLE and the row of the worst, and the worst of the
+drive means present, with the worst of each; exit status 0.
 """
+import os
 import sys
 
 import numpy as np
 
 M_O, GRAV, L, I_O, I_I = 6.81, 9.81, 0.35, 0.93, 1.15
-N = int(__import__("os").environ.get("ACC_N", "4096"))
+N = int(os.environ.get("ACC_N", "4096"))  # samples a period; more: a check of convergence
 GX, GW = np.polynomial.legendre.leggauss(8)
 
 
@@ -280,10 +281,11 @@ def main(argv):
     if errs_dd:
         print("p_dd_w: worst relative error %.2g" % max(errs_dd))
     if dkeys:
-        print("drive means, worst relative error over %d points: " % len(tab) +
-              "; ".join("%s %.2g (vsx %.17g, reference %.17g at %s)" % ((k, derr[k][0]) + derr[k][1])
-                        for k in dkeys))
-
+        k = max(dkeys, key=lambda k: derr[k][0])
+        e, (v, ref, where) = derr[k]
+        print("drive means: worst relative error %.2g (%s at %s: vsx %.17g, reference %.17g); "
+              "by key: %s" % (e, k, where, v, ref,
+                              ", ".join("%s %.2g" % (k, derr[k][0]) for k in dkeys)))
 
 if __name__ == "__main__":
     if len(sys.argv) < 3:

@@ -3,8 +3,8 @@
 # 75 x 75 x 75 at 2.5 Hz, by vsx and by a vectorised numpy reference
 # (bench/map_numpy.py), each writing the whole table to a file, as text
 # and as .npy; then the computation alone in-process (bench/map_bench.c),
-# and the accuracy of p_avg_w over a sample of the cube and of a
-# harmonics map against bench/accuracy.py's reference. Prints the ratios
+# and the accuracy of p_avg_w and of the drive's means over a sample of
+# the cube and of harmonics maps against bench/accuracy.py's reference. Prints the ratios
 # numpy_time / vsx_time for TSV and npy, the computation time, ns a
 # formatted number and the worst relative errors, in one run.
 #
@@ -25,6 +25,9 @@
 #   ACC_STRIDE=2003   every ACC_STRIDE-th row of the cube goes to the
 #                     accuracy reference (211 rows), plus the valley row
 #                     k_s 40, k_pi 700, k_po 170
+#   DRIVE_STRIDE=8011 the same for the drive's means (53 rows and the
+#                     valley), with the default drive and friction and
+#                     regeneration added ($DRIVE below)
 #
 # vsx_time is the wall time of the whole `vsx map ... > file` process;
 # numpy_time is compute plus np.savetxt (or np.save) measured inside
@@ -39,6 +42,10 @@ NUMPY_SAMPLES=${NUMPY_SAMPLES:-1024}
 NUMPY_BLOCK=${NUMPY_BLOCK:-5}
 TOL=${TOL:-1e-4}
 ACC_STRIDE=${ACC_STRIDE:-2003}
+DRIVE_STRIDE=${DRIVE_STRIDE:-8011}
+DRIVE="-s tau_fric=0.4 -s d_fric=0.05 -s regen=0.5"
+DRIVE_REF="--drive tau_fric=0.4,d_fric=0.05,regen=0.5"
+DMETRIC=p_pos_w,p_elec_w,p_joule_w,tau_rms_nm,i_rms_a
 PY=/usr/bin/python3
 HERE=$(dirname "$0")
 CUBE="-s topology=siopea --x k_s:10:750:75 --y k_pi:10:750:75 --z k_po:10:750:75"
@@ -147,6 +154,23 @@ HARM2=10/0,3/30,2/-70
 printf '  harmonics %s (no symmetry), 7^3 grid: ' "$HARM2"
 "$PY" "$HERE/accuracy.py" "$tmp/harm2.tsv" siopea --harmonics "$HARM2" | tr '\n' ' '
 echo
+echo "accuracy of the drive's means ($DMETRIC; default drive with $DRIVE) against bench/accuracy.py:"
+# shellcheck disable=SC2086
+"$VSX" map $CUBE $DRIVE --metric $DMETRIC | awk -v k="$DRIVE_STRIDE" 'NR == 1 || (NR - 2) % k == 0' >"$tmp/drive.tsv"
+# shellcheck disable=SC2086
+"$VSX" map -s topology=siopea $DRIVE --x k_s:40:40:1 --y k_pi:700:700:1 --z k_po:170:170:1 \
+	--metric $DMETRIC | sed 1d >>"$tmp/drive.tsv"
+printf '  cube, every %sth row and the valley (%s rows): ' "$DRIVE_STRIDE" "$(($(wc -l <"$tmp/drive.tsv") - 1))"
+# shellcheck disable=SC2086
+"$PY" "$HERE/accuracy.py" "$tmp/drive.tsv" siopea $DRIVE_REF
+for h in "$HARM" "$HARM2"; do
+	# shellcheck disable=SC2086
+	"$VSX" map -s topology=siopea -s trajectory=harmonics -s harmonics="$h" $DRIVE \
+		--x k_s:10:750:3 --y k_pi:10:750:3 --z k_po:10:750:3 --metric $DMETRIC >"$tmp/dharm.tsv"
+	printf '  harmonics %s, 3^3 grid: ' "$h"
+	# shellcheck disable=SC2086
+	"$PY" "$HERE/accuracy.py" "$tmp/dharm.tsv" siopea --harmonics "$h" $DRIVE_REF
+done
 echo "explorer latency and bytes: not measured here (the explorer's benchmark is issue 12's target 4)"
 
 echo "ratio numpy_time / vsx_time: TSV $np_tsv / $vsx_tsv = $(ratio "$np_tsv" "$vsx_tsv")," \

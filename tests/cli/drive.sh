@@ -59,8 +59,8 @@ for t in sea pea sopea sipea siopea; do
 	near "$t, ideal drive, regen 1: p_elec_w = 0" "$(val p_elec_w)" 0 0 "$(compute "1e-12 * $p")"
 	# shellcheck disable=SC2086
 	ok report -s topology=$t $IDEAL -s regen=0 || continue
-	near "$t, ideal drive, regen 0: p_elec_w = p_avg_w / 2" "$(val p_elec_w)" "$(compute "$p / 2")" 1e-9
-	near "$t: p_pos_w = p_avg_w / 2" "$(val p_pos_w)" "$(compute "$p / 2")" 1e-9
+	near "$t, ideal drive, regen 0: p_elec_w = p_avg_w / 2" "$(val p_elec_w)" "$(compute "$p / 2")" 1e-10
+	near "$t: p_pos_w = p_avg_w / 2" "$(val p_pos_w)" "$(compute "$p / 2")" 1e-10
 	is "$t, ideal drive: p_joule_w" "$(val p_joule_w)" 0
 done
 # eta = 1: p_joule = R_a / (k_t n)^2 tau_rms^2, I = tau_a / (k_t n)
@@ -80,7 +80,7 @@ for f in "1.5 0" "0 0.7" "2 0.4"; do
 	A=$(compute "10 * $PI / 180")
 	W=$(compute "2 * $PI * 2.5")
 	near "pea, friction $1 Nm and $2 Nm s/rad: p_elec_w" "$(val p_elec_w)" \
-		"$(compute "$1 * 2 * $A * $W / $PI + $2 * $A * $A * $W * $W / 2")" 1e-9
+		"$(compute "$1 * 2 * $A * $W / $PI + $2 * $A * $A * $W * $W / 2")" 1e-10
 	near "pea: qd_peak_rads = A w" "$(val qd_peak_rads)" "$(compute "$A * $W")" 1e-12
 done
 
@@ -161,7 +161,7 @@ ok report presets/drive-regen.preset -s regen=0 &&
 	near "drive-regen, regen 0: p_elec_w" "$(val p_elec_w)" 255.51 1e-4
 # drive-ideal: p_elec_w = p_pos_w = p_avg_w / 2, no limits
 ok report presets/drive-ideal.preset && {
-	near "drive-ideal: p_elec_w = p_avg_w / 2" "$(val p_elec_w)" "$(compute "$(val p_avg_w) / 2")" 1e-9
+	near "drive-ideal: p_elec_w = p_avg_w / 2" "$(val p_elec_w)" "$(compute "$(val p_avg_w) / 2")" 1e-10
 	is "drive-ideal: drive_ok" "$(val drive_ok)" nan
 }
 

@@ -60,16 +60,37 @@ static void test_ideal_drive(void **state)
 		close_abs(r.p_dd_elec, 0, 1e-12 * pr.p_dd, "regen 1: the direct drive");
 		p.regen = 0;
 		compute(&p, &pr, &r);
-		close_rel(r.p_pos, pr.p_avg / 2, 1e-9, "p_pos = p_avg / 2");
-		close_rel(r.p_elec, pr.p_avg / 2, 1e-9, "regen 0: p_elec = p_avg / 2");
+		close_rel(r.p_pos, pr.p_avg / 2, 1e-10, "p_pos = p_avg / 2");
+		close_rel(r.p_elec, pr.p_avg / 2, 1e-10, "regen 0: p_elec = p_avg / 2");
 		vsx_params dd = ideal(VSX_PEA);
 		dd.k_p = 0;
 		vsx_power_result pd;
 		vsx_err e;
 		assert_int_equal(vsx_power_compute(&dd, &pd, &e), 0);
-		close_rel(r.p_dd_elec, pd.p_avg / 2, 1e-9, "regen 0: the direct drive, half its mean |P|");
+		close_rel(r.p_dd_elec, pd.p_avg / 2, 1e-10, "regen 0: the direct drive, half its mean |P|");
 		assert_true(r.p_joule == 0);
 	}
+}
+
+/* The SioPEA's valley at 2.5 Hz (k_s 40, k_pi 700, k_po 170), where
+ * tau_i and q_i' nearly cancel and P_avg falls to 0.03 W: an ideal drive
+ * with regen = 0 still pays half of the mean |P| that the power module
+ * integrates on its own, to 1e-10, and with regen = 1 nothing */
+static void test_valley(void **state)
+{
+	(void)state;
+	vsx_params p = ideal(VSX_SIOPEA);
+	p.k_s = 40;
+	p.k_pi = 700;
+	p.k_po = 170;
+	vsx_power_result pr;
+	vsx_drive_result r;
+	compute(&p, &pr, &r);
+	close_rel(r.p_pos, pr.p_avg / 2, 1e-10, "valley: p_pos = p_avg / 2");
+	close_rel(r.p_elec, pr.p_avg / 2, 1e-10, "valley: regen 0, p_elec = p_avg / 2");
+	p.regen = 1;
+	compute(&p, &pr, &r);
+	close_abs(r.p_elec, 0, 1e-10 * pr.p_avg, "valley: regen 1, p_elec = 0");
 }
 
 /* eta = 1: I = tau_a / (k_t n), so mean R I^2 = R / (k_t n)^2 tau_rms^2,
@@ -108,8 +129,8 @@ static void test_friction_on_a_sine(void **state)
 		vsx_drive_result r;
 		compute(&p, NULL, &r);
 		double want = tf[k] * 2 * A * w / M_PI + df[k] * A * A * w * w / 2;
-		close_rel(r.p_elec, want, 1e-9, "friction's mean power");
-		close_rel(r.p_dd_elec, want, 1e-9, "the direct drive moves the same sine");
+		close_rel(r.p_elec, want, 1e-10, "friction's mean power");
+		close_rel(r.p_dd_elec, want, 1e-10, "the direct drive moves the same sine");
 		close_rel(r.qd_peak, A * w, 1e-12, "peak speed A w");
 	}
 }
@@ -224,6 +245,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_ideal_drive),
+		cmocka_unit_test(test_valley),
 		cmocka_unit_test(test_joule_ideal_gear),
 		cmocka_unit_test(test_friction_on_a_sine),
 		cmocka_unit_test(test_limits),
