@@ -89,20 +89,21 @@ void dsig_at(const dsig *s, double t, int nder, double tau[3], double v[3])
 	}
 }
 
-/* the value and first two derivatives (sample units) at t of the
+/* the value and first three derivatives (sample units) at t of the
  * series fa, fb plus g */
 static double lin_val(const dsig *s, const double *fa, const double *fb, double g, double t,
-		      double d[2])
+		      double d[3])
 {
-	double c1, s1, ck, sk, cr, sr, y = g, d1 = 0, d2 = 0;
+	double c1, s1, ck, sk, cr, sr, y = g, d1 = 0, d2 = 0, d3 = 0;
 	angle(s, t, &c1, &s1);
 	start_step(s, c1, s1, &ck, &sk, &cr, &sr);
 	double k = s->k0, step = s->step;
 	for (int j = 0; j < s->nh; j++, k += step) {
-		double yc = fa[j] * ck + fb[j] * sk;
+		double yc = fa[j] * ck + fb[j] * sk, ys = k * (fb[j] * ck - fa[j] * sk);
 		y += yc;
-		d1 += k * (fb[j] * ck - fa[j] * sk);
+		d1 += ys;
 		d2 -= k * k * yc;
+		d3 -= k * k * ys;
 		double cn = ck * cr - sk * sr;
 		sk = sk * cr + ck * sr;
 		ck = cn;
@@ -110,13 +111,33 @@ static double lin_val(const dsig *s, const double *fa, const double *fb, double 
 	double dth = 2 * M_PI / s->n;
 	d[0] = dth * d1;
 	d[1] = dth * dth * d2;
+	d[2] = dth * dth * dth * d3;
 	return y;
 }
 
-/* Halley's method from the secant's root, safeguarded: the bracket
- * [a, b] keeps the side of ylo; done when the step is below 1e-14, or
- * below 1e-6 and a hundredth of the one before (cubic convergence: the
- * error after it is far below 1e-14) */
+/* the root in (0, 1) of the cubic through f at samples i - 1 .. i + 2
+ * (y0 at i, y1 at i + 1, of other signs), from the secant's; -1 if none */
+static double cubic_root(const dsig *s, const dlin *f, int i, double y0, double y1)
+{
+	if (i < 1 || i + 2 > s->end)
+		return -1;
+	double ym = dsig_sample(s, f, i - 1), y2 = dsig_sample(s, f, i + 2);
+	double a1 = -ym / 3 - y0 / 2 + y1 - y2 / 6, a2 = (ym + y1) / 2 - y0;
+	double a3 = (y2 - ym) / 6 + (y0 - y1) / 2, u = y0 / (y0 - y1);
+	/* one Newton step from the secant's root: the cubic's own error,
+	 * about 1e-4 at most, is what is left */
+	double p = y0 + u * (a1 + u * (a2 + u * a3)), dp = a1 + u * (2 * a2 + 3 * u * a3);
+	if (dp == 0)
+		return -1;
+	u -= p / dp;
+	return u > 0 && u < 1 ? u : -1;
+}
+
+/* Halley's method from the cubic's root (or the secant's), safeguarded:
+ * the bracket [a, b] keeps the side of ylo; done when the step is below
+ * 1e-14, or when the error after it, about K step^3 by Halley's cubic
+ * convergence (K = |f3 / (6 f1)| + (f2 / f1)^2 / 4 from the derivatives
+ * f1 .. f3), is below 1e-17 */
 double dsig_root(const dsig *s, const dlin *f, int i, double lo, double ylo, double yhi)
 {
 	double *fa = s->work, *fb = s->work + s->nh;
@@ -124,11 +145,13 @@ double dsig_root(const dsig *s, const dlin *f, int i, double lo, double ylo, dou
 		fa[j] = f->a * s->ta[j] + f->b * s->va[j];
 		fb[j] = f->a * s->tb[j] + f->b * s->vb[j];
 	}
-	double a = lo, b = 1, u = lo + (1 - lo) * ylo / (ylo - yhi), last = 1;
+	double a = lo, b = 1, u = lo == 0 ? cubic_root(s, f, i, ylo, yhi) : -1;
+	if (!(u > lo && u < 1))
+		u = lo + (1 - lo) * ylo / (ylo - yhi);
 	if (!(u > lo && u < 1))
 		u = 0.5 * (lo + 1);
 	for (int it = 0; it < 100; it++) {
-		double d[2], y = lin_val(s, fa, fb, f->g, i + u, d);
+		double d[3], y = lin_val(s, fa, fb, f->g, i + u, d);
 		if (y == 0)
 			return u;
 		if ((y < 0) == (ylo < 0))
@@ -139,10 +162,10 @@ double dsig_root(const dsig *s, const dlin *f, int i, double lo, double ylo, dou
 		double un = den != 0 ? u - 2 * y * d[0] / den : 0.5 * (a + b);
 		if (!(un > a && un < b))
 			un = 0.5 * (a + b);
-		double step = fabs(un - u);
-		if (step <= 1e-14 || (step <= 1e-6 && step <= 0.01 * last))
+		double step = fabs(un - u), s3 = step * step * step;
+		if (step <= 1e-14 || (step <= 1e-3 && s3 * (fabs(d[2] * d[0]) / 6 + d[1] * d[1] / 4) <=
+							      1e-14 * d[0] * d[0]))
 			return un;
-		last = step;
 		u = un;
 	}
 	return u;
@@ -219,54 +242,66 @@ int dsig_next_change(const dsig *s, const int var[3], int from)
 	return s->end;
 }
 
-/* The product x y of two series on the signals' harmonics k_j, on the
- * products' harmonics 0, step, 2 step, ... (np of them): the pair (j,
- * l) gives k_j + k_l (index j + l + k0) and |k_j - k_l| (|j - l|) */
-static void product(const dsig *s, const double *restrict xa, const double *restrict xb,
-		    const double *restrict ya, const double *restrict yb, double *restrict pa,
-		    double *restrict pb)
+/* The product x y of two series on the signals' nh harmonics k_j, on
+ * the products' harmonics 0, step, 2 step, ... (np of them): the pair
+ * (j, l) gives k_j + k_l (index j + l + k0) and |k_j - k_l| (|j - l|);
+ * sq: x is y, each pair once, twice over */
+static inline void product_n(int nh, int np, int k0, int sq, const double *restrict xa,
+			     const double *restrict xb, const double *restrict ya,
+			     const double *restrict yb, double *restrict pa, double *restrict pb)
 {
-	int nh = s->nh, k0 = s->k0;
-	for (int m = 0; m < s->np; m++)
+	for (int m = 0; m < np; m++)
 		pa[m] = pb[m] = 0;
+#pragma GCC unroll 8
 	for (int j = 0; j < nh; j++) {
-		double a = 0.5 * xa[j], b = 0.5 * xb[j];
-		double *restrict ps = pa + j + k0, *restrict qs = pb + j + k0;
-		for (int l = 0; l < nh; l++) {
-			ps[l] += a * ya[l] - b * yb[l];
-			qs[l] += a * yb[l] + b * ya[l];
+		double a = xa[j], b = xb[j];
+		if (sq) {
+			pa[2 * j + k0] += 0.5 * (a * a - b * b);
+			pb[2 * j + k0] += a * b;
+			pa[0] += 0.5 * (a * a + b * b);
+		} else {
+			a *= 0.5;
+			b *= 0.5;
 		}
-		for (int l = 0; l <= j; l++) {
-			pa[j - l] += a * ya[l] + b * yb[l];
-			pb[j - l] += b * ya[l] - a * yb[l];
-		}
-		for (int l = j + 1; l < nh; l++) {
-			pa[l - j] += a * ya[l] + b * yb[l];
-			pb[l - j] += a * yb[l] - b * ya[l];
+#pragma GCC unroll 8
+		for (int l = sq ? j + 1 : 0; l < nh; l++) {
+			double p = a * ya[l], q = b * yb[l], r = a * yb[l], u = b * ya[l];
+			pa[j + l + k0] += p - q;
+			pb[j + l + k0] += r + u;
+			if (l > j) {
+				pa[l - j] += p + q;
+				pb[l - j] += r - u;
+			} else {
+				pa[j - l] += p + q;
+				pb[j - l] += u - r;
+			}
 		}
 	}
 }
 
-/* the same for a square, each pair once */
-static void square(const dsig *s, const double *restrict xa, const double *restrict xb,
-		   double *restrict pa, double *restrict pb)
+/* the same, unrolled by the compiler for the few harmonics of most
+ * trajectories */
+static void product(const dsig *s, int sq, const double *xa, const double *xb,
+		    const double *ya, const double *yb, double *pa, double *pb)
 {
-	int nh = s->nh, k0 = s->k0;
-	for (int m = 0; m < s->np; m++)
-		pa[m] = pb[m] = 0;
-	for (int j = 0; j < nh; j++) {
-		double a = xa[j], b = xb[j];
-		pa[2 * j + k0] += 0.5 * (a * a - b * b);
-		pb[2 * j + k0] += a * b;
-		pa[0] += 0.5 * (a * a + b * b);
-		for (int l = j + 1; l < nh; l++) {
-			double p = a * xa[l], q = b * xb[l], r = a * xb[l], u = b * xa[l];
-			pa[j + l + k0] += p - q;
-			pb[j + l + k0] += r + u;
-			pa[l - j] += p + q;
-			pb[l - j] += r - u;
-		}
+	int k0 = s->k0;
+#define PRODUCT_CASE(N)                                                                          \
+	case N:                                                                                  \
+		if (sq)                                                                          \
+			product_n(N, 2 * N - 1 + k0, k0, 1, xa, xb, xa, xb, pa, pb);             \
+		else                                                                             \
+			product_n(N, 2 * N - 1 + k0, k0, 0, xa, xb, ya, yb, pa, pb);             \
+		return;
+	switch (s->nh) {
+		PRODUCT_CASE(4)
+		PRODUCT_CASE(5)
+		PRODUCT_CASE(6)
+		PRODUCT_CASE(7)
+		PRODUCT_CASE(8)
+	default:
+		product_n(s->nh, s->np, k0, sq, xa, xb, ya, yb, pa, pb);
 	}
+#undef PRODUCT_CASE
 }
 
 /* the same from the samples: over the period (half: P(t + T/2) = P(t))
@@ -442,8 +477,8 @@ void dsig_init(dsig *s, const vsx_power *w, const double c[4], const double d[2]
 		s->xb[j] = s->tb[j] + d_fric * s->vb[j];
 	}
 	if (s->nh * s->nh <= 2 * n) {
-		square(s, s->xa, s->xb, s->pa[0], s->pb[0]);
-		product(s, s->xa, s->xb, s->va, s->vb, s->pa[1], s->pb[1]);
+		product(s, 1, s->xa, s->xb, s->xa, s->xb, s->pa[0], s->pb[0]);
+		product(s, 0, s->xa, s->xb, s->va, s->vb, s->pa[1], s->pb[1]);
 	} else {
 		transform(s, w, d_fric, 0, s->pa[0], s->pb[0]);
 		transform(s, w, d_fric, 1, s->pa[1], s->pb[1]);
