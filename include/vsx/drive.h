@@ -6,8 +6,8 @@
  *   I = tau_m / k_t,  U = R_a I + k_t n q_i',  P_e = U I
  *
  * Averages are over one period, split at every sign change of q_i',
- * tau_a, P_a and P_e, each piece integrated exactly from the
- * antiderivatives the power module prepares. */
+ * tau_a, P_a and P_e, each piece integrated exactly on the Fourier
+ * series of tau_i and q_i' and of their products. */
 #ifndef VSX_DRIVE_H
 #define VSX_DRIVE_H
 
