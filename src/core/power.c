@@ -162,21 +162,29 @@ static double max_abs(const double *x, int n)
 }
 
 /* the last harmonic + 1 of series x (nh cosine, then nh sine
- * coefficients) above tol of its largest, at least 1 */
-static int band(const double *x, int nh, double tol)
+ * coefficients) above tol of its largest and, with floor, above ten
+ * times the largest of its top third (harmonics beyond any band N >= 6
+ * B + 8 samples resolve: rounding alone), at least 1 */
+static int band(const double *x, int nh, double tol, int floor)
 {
-	double top = 0;
-	for (int k = 0; k < nh; k++)
-		top = fmax(top, fmax(fabs(x[k]), fabs(x[nh + k])));
+	double top = 0, noise = 0;
+	for (int k = 0; k < nh; k++) {
+		double a = fmax(fabs(x[k]), fabs(x[nh + k]));
+		top = fmax(top, a);
+		if (floor && 3 * k >= 2 * nh)
+			noise = fmax(noise, a);
+	}
+	double lim = fmax(tol * top, 10 * noise);
 	for (int k = nh - 1; k > 0; k--)
-		if (fabs(x[k]) > tol * top || fabs(x[nh + k]) > tol * top)
+		if (fabs(x[k]) > lim || fabs(x[nh + k]) > lim)
 			return k + 1;
 	return 1;
 }
 
 /* the basis signals' Fourier series, to the last harmonic any of them
  * has above rounding; nband: the last of q_o and tau_o above 1e-16 of
- * their largest (beyond, the derivatives' rounding) */
+ * their largest and above their rounding (beyond, the derivatives'
+ * rounding) */
 static void series(vsx_power *w)
 {
 	int n = w->n, nh = n / 2;
@@ -185,11 +193,11 @@ static void series(vsx_power *w)
 		memcpy(vsx_fft_input(w->fft), w->x[b], sizeof(double) * (size_t)n);
 		vsx_fft_execute(w->fft);
 		vsx_fft_series(w->fft, nh, w->ser[b], w->ser[b] + nh);
-		int k = band(w->ser[b], nh, 1e-17);
+		int k = band(w->ser[b], nh, 1e-17, 0);
 		if (k > w->nser)
 			w->nser = k;
 	}
-	int bq = band(w->ser[Q0], nh, 1e-16), bt = band(w->ser[T0], nh, 1e-16);
+	int bq = band(w->ser[Q0], nh, 1e-16, 1), bt = band(w->ser[T0], nh, 1e-16, 1);
 	w->nband = bq > bt ? bq : bt;
 }
 
