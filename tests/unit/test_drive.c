@@ -93,6 +93,34 @@ static void test_valley(void **state)
 	close_abs(r.p_elec, 0, 1e-10 * pr.p_avg, "valley: regen 1, p_elec = 0");
 }
 
+/* A trajectory of 16 harmonics (2048 samples, about a hundred
+ * breakpoints a period, the series' products by the transform of the
+ * samples'): the ideal drive's relations still hold to 1e-10 */
+static void test_many_harmonics(void **state)
+{
+	(void)state;
+	static const char *const set[] = {
+		"trajectory=harmonics",
+		"harmonics=20/0,14.1421/37,11.547/74,10/111,8.94427/148,8.16497/185,7.55929/222,"
+		"7.07107/259,6.66667/296,6.32456/333,6.03023/10,5.7735/47,5.547/84,5.34522/121,"
+		"5.16398/158,5/195",
+	};
+	const vsx_topology tops[] = { VSX_SEA, VSX_SIOPEA };
+	for (int k = 0; k < 2; k++) {
+		vsx_params p = ideal(tops[k]);
+		vsx_err e;
+		for (int j = 0; j < 2; j++)
+			assert_int_equal(vsx_param_assign(&p, set[j], &e), 0);
+		vsx_power_result pr;
+		vsx_drive_result r;
+		compute(&p, &pr, &r);
+		close_rel(r.p_pos, pr.p_avg / 2, 1e-10, "many harmonics: p_pos = p_avg / 2");
+		p.regen = 1;
+		compute(&p, &pr, &r);
+		close_abs(r.p_elec, 0, 1e-10 * pr.p_avg, "many harmonics: regen 1, p_elec = 0");
+	}
+}
+
 /* eta = 1: I = tau_a / (k_t n), so mean R I^2 = R / (k_t n)^2 tau_rms^2,
  * and the current's peak and RMS are the torque's over k_t n */
 static void test_joule_ideal_gear(void **state)
@@ -246,6 +274,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_ideal_drive),
 		cmocka_unit_test(test_valley),
+		cmocka_unit_test(test_many_harmonics),
 		cmocka_unit_test(test_joule_ideal_gear),
 		cmocka_unit_test(test_friction_on_a_sine),
 		cmocka_unit_test(test_limits),
