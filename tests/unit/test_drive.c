@@ -72,10 +72,25 @@ static void test_ideal_drive(void **state)
 	}
 }
 
+/* an ideal drive (p) with regen = 0 pays half of the mean |P| that the
+ * power module integrates on its own, and with regen = 1 nothing: to
+ * 1e-10 */
+static void half_of_mean_power(vsx_params p, const char *what)
+{
+	vsx_power_result pr;
+	vsx_drive_result r;
+	p.regen = 0;
+	compute(&p, &pr, &r);
+	if (fabs(r.p_pos / (pr.p_avg / 2) - 1) > 1e-10 || fabs(r.p_elec / (pr.p_avg / 2) - 1) > 1e-10)
+		fail_msg("%s: p_pos %.17g, p_elec %.17g, p_avg / 2 %.17g", what, r.p_pos, r.p_elec,
+			 pr.p_avg / 2);
+	p.regen = 1;
+	compute(&p, &pr, &r);
+	close_abs(r.p_elec, 0, 1e-10 * pr.p_avg, what);
+}
+
 /* The SioPEA's valley at 2.5 Hz (k_s 40, k_pi 700, k_po 170), where
- * tau_i and q_i' nearly cancel and P_avg falls to 0.03 W: an ideal drive
- * with regen = 0 still pays half of the mean |P| that the power module
- * integrates on its own, to 1e-10, and with regen = 1 nothing */
+ * tau_i and q_i' nearly cancel and P_avg falls to 0.03 W */
 static void test_valley(void **state)
 {
 	(void)state;
@@ -83,19 +98,12 @@ static void test_valley(void **state)
 	p.k_s = 40;
 	p.k_pi = 700;
 	p.k_po = 170;
-	vsx_power_result pr;
-	vsx_drive_result r;
-	compute(&p, &pr, &r);
-	close_rel(r.p_pos, pr.p_avg / 2, 1e-10, "valley: p_pos = p_avg / 2");
-	close_rel(r.p_elec, pr.p_avg / 2, 1e-10, "valley: regen 0, p_elec = p_avg / 2");
-	p.regen = 1;
-	compute(&p, &pr, &r);
-	close_abs(r.p_elec, 0, 1e-10 * pr.p_avg, "valley: regen 1, p_elec = 0");
+	half_of_mean_power(p, "the valley");
 }
 
 /* A trajectory of 16 harmonics (2048 samples, about a hundred
  * breakpoints a period, the series' products by the transform of the
- * samples'): the ideal drive's relations still hold to 1e-10 */
+ * samples') */
 static void test_many_harmonics(void **state)
 {
 	(void)state;
@@ -111,13 +119,7 @@ static void test_many_harmonics(void **state)
 		vsx_err e;
 		for (int j = 0; j < 2; j++)
 			assert_int_equal(vsx_param_assign(&p, set[j], &e), 0);
-		vsx_power_result pr;
-		vsx_drive_result r;
-		compute(&p, &pr, &r);
-		close_rel(r.p_pos, pr.p_avg / 2, 1e-10, "many harmonics: p_pos = p_avg / 2");
-		p.regen = 1;
-		compute(&p, &pr, &r);
-		close_abs(r.p_elec, 0, 1e-10 * pr.p_avg, "many harmonics: regen 1, p_elec = 0");
+		half_of_mean_power(p, "many harmonics");
 	}
 }
 
