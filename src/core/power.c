@@ -108,11 +108,16 @@ vsx_power *vsx_power_alloc(int n)
 	ok &= (w->phi_dd = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
 	for (int b = 0; b < NBASIS; b++)
 		ok &= (w->ser[b] = malloc(sizeof(double) * (size_t)n)) != NULL;
-	for (int k = 0; k < NSQ_TT + NSQ_QQ + 6; k++)
-		ok &= (w->phi_sq[k] = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
+	ok &= (w->cos_i = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
+	ok &= (w->sin_i = malloc(sizeof(double) * (size_t)(n + 1))) != NULL;
 	ok &= (w->dd_buf = malloc(sizeof(double) * (size_t)vsx_power_scratch_len(w))) != NULL;
-	if (ok)
+	if (ok) {
 		layout(w, w->dd_buf, &w->ddA, &w->ddB, &w->ddP, &w->dd_flags, &w->dd_work);
+		for (int i = 0; i <= n; i++) {
+			w->cos_i[i] = cos(2 * M_PI * i / n);
+			w->sin_i[i] = sin(2 * M_PI * i / n);
+		}
+	}
 	if (!ok) {
 		vsx_power_free(w);
 		return NULL;
@@ -133,8 +138,8 @@ void vsx_power_free(vsx_power *w)
 	free(w->phi_dd);
 	for (int b = 0; b < NBASIS; b++)
 		free(w->ser[b]);
-	for (int k = 0; k < NSQ_TT + NSQ_QQ + 6; k++)
-		free(w->phi_sq[k]);
+	free(w->cos_i);
+	free(w->sin_i);
 	free(w->dd_buf);
 	free(w);
 }
@@ -157,8 +162,30 @@ static double max_abs(const double *x, int n)
 	return m;
 }
 
+/* the last harmonic + 1 of series x (nh cosine, then nh sine
+ * coefficients) above tol of its largest and, with floor, above ten
+ * times the largest of its top third (harmonics beyond any band N >= 6
+ * B + 8 samples resolve: rounding alone), at least 1 */
+static int band(const double *x, int nh, double tol, int floor)
+{
+	double top = 0, noise = 0;
+	for (int k = 0; k < nh; k++) {
+		double a = fmax(fabs(x[k]), fabs(x[nh + k]));
+		top = fmax(top, a);
+		if (floor && 3 * k >= 2 * nh)
+			noise = fmax(noise, a);
+	}
+	double lim = fmax(tol * top, 10 * noise);
+	for (int k = nh - 1; k > 0; k--)
+		if (fabs(x[k]) > lim || fabs(x[nh + k]) > lim)
+			return k + 1;
+	return 1;
+}
+
 /* the basis signals' Fourier series, to the last harmonic any of them
- * has above rounding */
+ * has above rounding; nband: the last of q_o and tau_o above 1e-16 of
+ * their largest and above their rounding (beyond, the derivatives'
+ * rounding) */
 static void series(vsx_power *w)
 {
 	int n = w->n, nh = n / 2;
@@ -167,15 +194,12 @@ static void series(vsx_power *w)
 		memcpy(vsx_fft_input(w->fft), w->x[b], sizeof(double) * (size_t)n);
 		vsx_fft_execute(w->fft);
 		vsx_fft_series(w->fft, nh, w->ser[b], w->ser[b] + nh);
-		double top = 0;
-		for (int k = 0; k < nh; k++)
-			top = fmax(top, fmax(fabs(w->ser[b][k]), fabs(w->ser[b][nh + k])));
-		for (int k = nh - 1; k >= w->nser; k--)
-			if (fabs(w->ser[b][k]) > 1e-17 * top || fabs(w->ser[b][nh + k]) > 1e-17 * top) {
-				w->nser = k + 1;
-				break;
-			}
+		int k = band(w->ser[b], nh, 1e-17, 0);
+		if (k > w->nser)
+			w->nser = k;
 	}
+	int bq = band(w->ser[Q0], nh, 1e-16, 1), bt = band(w->ser[T0], nh, 1e-16, 1);
+	w->nband = bq > bt ? bq : bt;
 }
 
 /* Symmetry of the trajectory (see absint.h): half-wave when q_o(t +
@@ -215,22 +239,6 @@ void vsx_power_prepare(vsx_power *w, const vsx_traj *tr, double freq_hz, double 
 			antiderivative_of_product(w, w->x[TI_BASIS[j]], w->x[QI_BASIS[k]], omega,
 						  w->phi[j][k]);
 	antiderivative_of_product(w, w->x[T0], w->x[Q1], omega, w->phi_dd);
-	/* for the drive: tau_i^2, q_i'^2, tau_i and q_i' */
-	int k = 0;
-	for (int j = 0; j < 4; j++)
-		for (int l = j; l < 4; l++)
-			antiderivative_of_product(w, w->x[TI_BASIS[j]], w->x[TI_BASIS[l]], omega,
-						  w->phi_sq[k++]);
-	for (int j = 0; j < 2; j++)
-		for (int l = j; l < 2; l++)
-			antiderivative_of_product(w, w->x[QI_BASIS[j]], w->x[QI_BASIS[l]], omega,
-						  w->phi_sq[k++]);
-	for (int j = 0; j < 6; j++) {
-		memcpy(vsx_fft_input(w->fft), w->x[j < 4 ? TI_BASIS[j] : QI_BASIS[j - 4]],
-		       sizeof(double) * (size_t)n);
-		vsx_fft_execute(w->fft);
-		vsx_fft_antiderivative(w->fft, omega, w->phi_sq[k++]);
-	}
 	series(w);
 	for (int j = 0; j < 4; j++)
 		for (int l = 0; l < 2; l++)

@@ -60,15 +60,66 @@ static void test_ideal_drive(void **state)
 		close_abs(r.p_dd_elec, 0, 1e-12 * pr.p_dd, "regen 1: the direct drive");
 		p.regen = 0;
 		compute(&p, &pr, &r);
-		close_rel(r.p_pos, pr.p_avg / 2, 1e-9, "p_pos = p_avg / 2");
-		close_rel(r.p_elec, pr.p_avg / 2, 1e-9, "regen 0: p_elec = p_avg / 2");
+		close_rel(r.p_pos, pr.p_avg / 2, 1e-10, "p_pos = p_avg / 2");
+		close_rel(r.p_elec, pr.p_avg / 2, 1e-10, "regen 0: p_elec = p_avg / 2");
 		vsx_params dd = ideal(VSX_PEA);
 		dd.k_p = 0;
 		vsx_power_result pd;
 		vsx_err e;
 		assert_int_equal(vsx_power_compute(&dd, &pd, &e), 0);
-		close_rel(r.p_dd_elec, pd.p_avg / 2, 1e-9, "regen 0: the direct drive, half its mean |P|");
+		close_rel(r.p_dd_elec, pd.p_avg / 2, 1e-10, "regen 0: the direct drive, half its mean |P|");
 		assert_true(r.p_joule == 0);
+	}
+}
+
+/* an ideal drive (p) with regen = 0 pays half of the mean |P| that the
+ * power module integrates on its own, and with regen = 1 nothing: to
+ * 1e-10 */
+static void half_of_mean_power(vsx_params p, const char *what)
+{
+	vsx_power_result pr;
+	vsx_drive_result r;
+	p.regen = 0;
+	compute(&p, &pr, &r);
+	if (fabs(r.p_pos / (pr.p_avg / 2) - 1) > 1e-10 || fabs(r.p_elec / (pr.p_avg / 2) - 1) > 1e-10)
+		fail_msg("%s: p_pos %.17g, p_elec %.17g, p_avg / 2 %.17g", what, r.p_pos, r.p_elec,
+			 pr.p_avg / 2);
+	p.regen = 1;
+	compute(&p, &pr, &r);
+	close_abs(r.p_elec, 0, 1e-10 * pr.p_avg, what);
+}
+
+/* The SioPEA's valley at 2.5 Hz (k_s 40, k_pi 700, k_po 170), where
+ * tau_i and q_i' nearly cancel and P_avg falls to 0.03 W */
+static void test_valley(void **state)
+{
+	(void)state;
+	vsx_params p = ideal(VSX_SIOPEA);
+	p.k_s = 40;
+	p.k_pi = 700;
+	p.k_po = 170;
+	half_of_mean_power(p, "the valley");
+}
+
+/* A trajectory of 16 harmonics (2048 samples, about a hundred
+ * breakpoints a period, the series' products by the transform of the
+ * samples') */
+static void test_many_harmonics(void **state)
+{
+	(void)state;
+	static const char *const set[] = {
+		"trajectory=harmonics",
+		"harmonics=20/0,14.1421/37,11.547/74,10/111,8.94427/148,8.16497/185,7.55929/222,"
+		"7.07107/259,6.66667/296,6.32456/333,6.03023/10,5.7735/47,5.547/84,5.34522/121,"
+		"5.16398/158,5/195",
+	};
+	const vsx_topology tops[] = { VSX_SEA, VSX_SIOPEA };
+	for (int k = 0; k < 2; k++) {
+		vsx_params p = ideal(tops[k]);
+		vsx_err e;
+		for (int j = 0; j < 2; j++)
+			assert_int_equal(vsx_param_assign(&p, set[j], &e), 0);
+		half_of_mean_power(p, "many harmonics");
 	}
 }
 
@@ -108,8 +159,8 @@ static void test_friction_on_a_sine(void **state)
 		vsx_drive_result r;
 		compute(&p, NULL, &r);
 		double want = tf[k] * 2 * A * w / M_PI + df[k] * A * A * w * w / 2;
-		close_rel(r.p_elec, want, 1e-9, "friction's mean power");
-		close_rel(r.p_dd_elec, want, 1e-9, "the direct drive moves the same sine");
+		close_rel(r.p_elec, want, 1e-10, "friction's mean power");
+		close_rel(r.p_dd_elec, want, 1e-10, "the direct drive moves the same sine");
 		close_rel(r.qd_peak, A * w, 1e-12, "peak speed A w");
 	}
 }
@@ -224,6 +275,8 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_ideal_drive),
+		cmocka_unit_test(test_valley),
+		cmocka_unit_test(test_many_harmonics),
 		cmocka_unit_test(test_joule_ideal_gear),
 		cmocka_unit_test(test_friction_on_a_sine),
 		cmocka_unit_test(test_limits),
