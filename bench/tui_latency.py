@@ -1,0 +1,186 @@
+#!/usr/bin/env python3
+"""The explorer's key-to-screen latency and the bytes it sends, in a pty.
+
+usage: bench/tui_latency.py VSX [WxH ...]      (default: 100x30 200x60)
+
+vsx runs in a pseudo-terminal of the given size (set before exec),
+TERM=xterm-256color, LANG=C.UTF-8, as a person's terminal would run it;
+this script reads every byte it writes.
+
+Method:
+- the mode animation is paused (space) for the key measurements, so that
+  every byte after a key is that key's doing; the animation is measured
+  on its own (the "animating" row);
+- a pane: its number key, then wait until 300 ms pass without a byte
+  (at 200x60 four panes show at once, the one named first; the Map pane
+  computes its map and then its optimum on worker threads, the Laws pane
+  its optimal curve: the keys are sent once the screen, followed by
+  tests/tui/vt.py, shows no "computing", and they keep the map's plane
+  and the optimum's question, so neither is computed again);
+- a key: written, then every byte read until 30 ms pass without one,
+  and any later burst that starts within 100 ms of the write (a
+  worker's result, such as an optimum) belongs to it too; latency is
+  from the write to the last byte of the last burst; bytes are all of
+  them. The keys: Right Left Right Left on the first slider (k_s),
+  j k (the selection), 18 keys a pane;
+- idle: bytes a second over 0.5 s after each pane's keys (animation
+  paused); over 3 s with layout 3 (no Modes pane) after all the panes
+  ("still"), and with the Modes pane shown and animating.
+Median and p95 (nearest rank) over the keys of a pane. VSX_BENCH_VERBOSE=1
+prints every key's time and bytes on stderr.
+"""
+import fcntl
+import os
+import pty
+import select
+import struct
+import sys
+import termios
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "tui"))
+import vt  # noqa: E402
+
+QUIET = 0.030
+BOUND = 0.100
+SETTLE = 0.300
+# Right Left Right Left as xterm sends them in keypad mode, then j k
+KEYS = ([b"\x1bOC", b"\x1bOD"] * 2 + [b"j", b"k"]) * 3
+VERBOSE = os.environ.get("VSX_BENCH_VERBOSE")
+NAMES = ["Bode", "Modes", "Power", "Map", "Laws", "Drive", "Time"]
+
+
+class Term:
+    def __init__(self, vsx, cols, rows):
+        pid, fd = pty.fork()
+        if pid == 0:
+            fcntl.ioctl(0, termios.TIOCSWINSZ, struct.pack("HHHH", rows, cols, 0, 0))
+            env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "TERM": "xterm-256color",
+                   "LANG": "C.UTF-8", "HOME": os.environ.get("HOME", "/tmp")}
+            os.execve(vsx, [vsx], env)
+        self.pid, self.fd = pid, fd
+        self.screen = vt.Screen(rows, cols)
+
+    def read1(self):
+        try:
+            data = os.read(self.fd, 65536)
+        except OSError:  # EIO: the explorer has ended
+            return b""
+        self.screen.feed(data)
+        return data
+
+    def settle(self, limit=20.0):
+        """until nothing computes and nothing is sent for SETTLE s"""
+        end = time.monotonic() + limit
+        while True:
+            self.until_quiet(SETTLE, limit)
+            if not self.screen.has("computing") or time.monotonic() > end:
+                return
+
+    def read_for(self, secs):
+        """every byte over secs seconds"""
+        n, end = 0, time.monotonic() + secs
+        while True:
+            left = end - time.monotonic()
+            if left <= 0:
+                return n
+            r, _, _ = select.select([self.fd], [], [], left)
+            if r:
+                data = self.read1()
+                if not data:
+                    return n
+                n += len(data)
+
+    def until_quiet(self, quiet, limit, start=None, bound=0.0):
+        """bytes until `quiet` s pass without one (and no burst starts
+        before start + bound); the time of the last byte"""
+        start = time.monotonic() if start is None else start
+        n, last = 0, None
+        while True:
+            now = time.monotonic()
+            since = last if last is not None else start
+            end = max(since + quiet, start + bound)
+            if now >= end or now - start > limit:
+                return n, last
+            r, _, _ = select.select([self.fd], [], [], end - now)
+            if r:
+                data = self.read1()
+                if not data:
+                    return n, last
+                last = time.monotonic()
+                n += len(data)
+
+    def key(self, k):
+        t0 = time.monotonic()
+        os.write(self.fd, k)
+        n, last = self.until_quiet(QUIET, 5.0, t0, BOUND)
+        return (last - t0) * 1000 if last is not None else 0.0, n
+
+    def close(self):
+        os.write(self.fd, b"q")
+        self.until_quiet(0.2, 2.0)
+        try:
+            os.waitpid(self.pid, 0)
+        except ChildProcessError:
+            pass
+        os.close(self.fd)
+
+
+def pct(xs, p):
+    s = sorted(xs)
+    return s[min(len(s) - 1, max(0, int(-(-p * len(s) // 100)) - 1))]
+
+
+def run(vsx, cols, rows, out):
+    t = Term(vsx, cols, rows)
+    size = "%dx%d" % (cols, rows)
+    t.until_quiet(0.2, 2.0)        # the first screen
+    t.key(b" ")                    # pause the animation
+    t.key(b"3")                    # a layout without the Modes pane
+    t.settle()
+    for p in range(7):
+        t.key(b"%d" % (p + 1))
+        t.settle()
+        lat, nb = [], []
+        for k in KEYS:
+            ms, n = t.key(k)
+            lat.append(ms)
+            nb.append(n)
+            if VERBOSE:
+                print("%s pane %d key %r: %.2f ms %d bytes" % (size, p + 1, k, ms, n),
+                      file=sys.stderr)
+        t.until_quiet(SETTLE, 5.0)
+        idle = t.read_for(0.5) / 0.5
+        out.append((size, "%d %s" % (p + 1, NAMES[p]), "%.2f" % pct(lat, 50),
+                    "%.2f" % pct(lat, 95), "%d" % (sum(nb) // len(nb)), "%.0f" % idle))
+    t.key(b"3")
+    t.settle()
+    still = t.read_for(3.0) / 3.0
+    out.append((size, "3 still (3 s)", "-", "-", "-", "%.0f" % still))
+    t.key(b"2")
+    t.settle()
+    t.key(b" ")                    # the animation again
+    t.read_for(0.3)
+    anim = t.read_for(3.0) / 3.0
+    out.append((size, "2 Modes animating (3 s)", "-", "-", "-", "%.0f" % anim))
+    t.close()
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit("usage: tui_latency.py VSX [WxH ...]")
+    vsx = sys.argv[1]
+    sizes = sys.argv[2:] or ["100x30", "200x60"]
+    out = []
+    for s in sizes:
+        c, r = s.split("x")
+        run(vsx, int(c), int(r), out)
+    head = ("size", "pane", "median_ms", "p95_ms", "bytes/key", "idle_B/s")
+    w = [max(len(x[i]) for x in out + [head]) for i in range(len(head))]
+    for row in [head] + out:
+        print("  " + "  ".join(v.ljust(w[i]) if i < 2 else v.rjust(w[i])
+                               for i, v in enumerate(row)))
+
+
+if __name__ == "__main__":
+    main()
