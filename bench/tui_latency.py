@@ -26,7 +26,9 @@ Method:
 - idle: bytes a second over 0.5 s after each pane's keys (animation
   paused); over 3 s with layout 3 (no Modes pane) after all the panes
   ("still"), and with the Modes pane shown and animating.
-Median and p95 (nearest rank) over the keys of a pane. VSX_BENCH_VERBOSE=1
+Median and p95 (nearest rank) over the keys of a pane; cpu_ms, the
+median of the CPU time the explorer's main thread took for a key (its
+schedstat), which the machine's other work does not lengthen. VSX_BENCH_VERBOSE=1
 prints every key's time and bytes on stderr.
 """
 import fcntl
@@ -51,30 +53,36 @@ NAMES = ["Bode", "Modes", "Power", "Map", "Laws", "Drive", "Time"]
 
 
 class Term:
-    def __init__(self, vsx, cols, rows):
+    def __init__(self, vsx, cols, rows, args=()):
         pid, fd = pty.fork()
         if pid == 0:
             fcntl.ioctl(0, termios.TIOCSWINSZ, struct.pack("HHHH", rows, cols, 0, 0))
             env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "TERM": "xterm-256color",
                    "LANG": "C.UTF-8", "HOME": os.environ.get("HOME", "/tmp")}
-            os.execve(vsx, [vsx], env)
+            os.execve(vsx, [vsx] + list(args), env)
         self.pid, self.fd = pid, fd
-        self.screen = vt.Screen(rows, cols)
+        self.vt = vt.Screen(rows, cols)
+        self.unread = []           # for vt, fed only when asked: not during a key
 
     def read1(self):
         try:
             data = os.read(self.fd, 65536)
         except OSError:  # EIO: the explorer has ended
             return b""
-        self.screen.feed(data)
+        self.unread.append(data)
         return data
+
+    def has(self, s):
+        self.vt.feed(b"".join(self.unread))
+        self.unread = []
+        return self.vt.has(s)
 
     def settle(self, limit=20.0):
         """until nothing computes and nothing is sent for SETTLE s"""
         end = time.monotonic() + limit
         while True:
             self.until_quiet(SETTLE, limit)
-            if not self.screen.has("computing") or time.monotonic() > end:
+            if not self.has("computing") or time.monotonic() > end:
                 return
 
     def read_for(self, secs):
@@ -110,10 +118,20 @@ class Term:
                 last = time.monotonic()
                 n += len(data)
 
+    def cpu(self):
+        """ns the explorer's main thread has run (workers not counted)"""
+        try:
+            with open("/proc/%d/task/%d/schedstat" % (self.pid, self.pid)) as f:
+                return int(f.read().split()[0])
+        except OSError:
+            return 0
+
     def key(self, k):
+        c0 = self.cpu()
         t0 = time.monotonic()
         os.write(self.fd, k)
         n, last = self.until_quiet(QUIET, 5.0, t0, BOUND)
+        self.key_cpu = (self.cpu() - c0) / 1e6
         return (last - t0) * 1000 if last is not None else 0.0, n
 
     def close(self):
@@ -141,28 +159,30 @@ def run(vsx, cols, rows, out):
     for p in range(7):
         t.key(b"%d" % (p + 1))
         t.settle()
-        lat, nb = [], []
+        lat, nb, cpu = [], [], []
         for k in KEYS:
             ms, n = t.key(k)
             lat.append(ms)
             nb.append(n)
+            cpu.append(t.key_cpu)
             if VERBOSE:
-                print("%s pane %d key %r: %.2f ms %d bytes" % (size, p + 1, k, ms, n),
-                      file=sys.stderr)
+                print("%s pane %d key %r: %.2f ms %d bytes, cpu %.2f ms" %
+                      (size, p + 1, k, ms, n, t.key_cpu), file=sys.stderr)
         t.until_quiet(SETTLE, 5.0)
         idle = t.read_for(0.5) / 0.5
         out.append((size, "%d %s" % (p + 1, NAMES[p]), "%.2f" % pct(lat, 50),
-                    "%.2f" % pct(lat, 95), "%d" % (sum(nb) // len(nb)), "%.0f" % idle))
+                    "%.2f" % pct(lat, 95), "%.2f" % pct(cpu, 50), "%d" % (sum(nb) // len(nb)),
+                    "%.0f" % idle))
     t.key(b"3")
     t.settle()
     still = t.read_for(3.0) / 3.0
-    out.append((size, "3 still (3 s)", "-", "-", "-", "%.0f" % still))
+    out.append((size, "3 still (3 s)", "-", "-", "-", "-", "%.0f" % still))
     t.key(b"2")
     t.settle()
     t.key(b" ")                    # the animation again
     t.read_for(0.3)
     anim = t.read_for(3.0) / 3.0
-    out.append((size, "2 Modes animating (3 s)", "-", "-", "-", "%.0f" % anim))
+    out.append((size, "2 Modes animating (3 s)", "-", "-", "-", "-", "%.0f" % anim))
     t.close()
 
 
@@ -175,7 +195,7 @@ def main():
     for s in sizes:
         c, r = s.split("x")
         run(vsx, int(c), int(r), out)
-    head = ("size", "pane", "median_ms", "p95_ms", "bytes/key", "idle_B/s")
+    head = ("size", "pane", "median_ms", "p95_ms", "cpu_ms", "bytes/key", "idle_B/s")
     w = [max(len(x[i]) for x in out + [head]) for i in range(len(head))]
     for row in [head] + out:
         print("  " + "  ".join(v.ljust(w[i]) if i < 2 else v.rjust(w[i])

@@ -26,7 +26,20 @@ typedef struct {
 	/* (Added.) A cursor on the x axis, drawn as a line at x = cursor */
 	int cursor_on;
 	double cursor;
+	/* (Added.) The power view's trajectory work, kept from one call to
+	 * the next (vsx_view_prepared_alloc); NULL: done again each call. */
+	struct vsx_view_prepared *prepared;
 } vsx_view;
+
+/* What vsx_power_prepare made of the trajectory at each frequency of the
+ * power view's sweep: most of the view's cost, and the same for every
+ * stiffness and the current frequency, so a caller that draws the view
+ * again and again (the explorer, at each key) keeps it. It holds one
+ * trajectory's (the last one drawn), and is left out where that would
+ * take more than some 12 MB. */
+typedef struct vsx_view_prepared vsx_view_prepared;
+vsx_view_prepared *vsx_view_prepared_alloc(void); /* NULL: out of memory */
+void vsx_view_prepared_free(vsx_view_prepared *k);
 
 /* Whether the power and map views can draw metric k: one that depends
  * on the springs (vsx_metric_table[k].stiff). */

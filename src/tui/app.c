@@ -1,9 +1,11 @@
 /* The explorer's entry, terminal set-up and the one dispatcher. */
 #include <curses.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "../cli/cli.h" /* cli_error: the one way a message reaches stderr */
@@ -78,6 +80,20 @@ static void suspend_resume(const app *a)
 	mouse_apply(a);
 }
 
+/* The mode animation: a frame every ANIM_MS, the phase ANIM_RATE rad a
+ * second of the time it runs (also while keys or a job bring frames
+ * sooner). Only the Modes pane's swinging rows change between its
+ * frames, and ncurses sends only what changed. */
+#define ANIM_MS 125
+#define ANIM_RATE 4.0
+
+static double now_s(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)t.tv_sec + t.tv_nsec * 1e-9;
+}
+
 /* the last frame showed the Modes pane, running */
 static int animating(const app *a)
 {
@@ -131,6 +147,7 @@ int vsx_tui_main(const char *preset, int tour, const char *theme, int mouse)
 	static app a; /* large: undo ring */
 	app_init(&a, &p);
 	a.preset_path = preset;
+	a.prepared = vsx_view_prepared_alloc();
 	const char *nc = getenv("NO_COLOR");
 	a.theme = !theme && nc && nc[0] ? THEME_MONO : th; /* a theme asked for wins */
 	a.mouse = mouse;
@@ -171,7 +188,9 @@ int vsx_tui_main(const char *preset, int tour, const char *theme, int mouse)
 	/* no line-breakout: an update that input interrupts would stay half
 	 * drawn when that input changes nothing */
 	typeahead(-1);
-	curs_set(0);
+	/* where the cursor is hidden, it is not moved back after each update */
+	if (curs_set(0) != ERR)
+		leaveok(stdscr, TRUE);
 	set_escdelay(25);
 	a.has_colors = has_colors();
 	theme_apply(&a);
@@ -181,30 +200,39 @@ int vsx_tui_main(const char *preset, int tour, const char *theme, int mouse)
 	static const char *const drag_terms[] = { "xterm", "screen", "tmux", "rxvt", "alacritty",
 						  "foot", "kitty", NULL };
 	a.drag = term_is(term, drag_terms);
+	/* ncurses (6.4) writes after each cursor move until its first
+	 * return from endwin: from here on a frame leaves in one write */
+	endwin();
+	refresh();
 	mouse_apply(&a);
 	getmaxyx(stdscr, a.rows, a.cols);
 	if (tour)
 		tour_go(&a, 0);
 
-	int redraw = 1, pending = 0;
+	int redraw = 1, pending = 0, anim = 0;
+	double t_last = now_s();
 	while (!stop_flag) {
 		if (tstp_flag || cont_flag) {
 			suspend_resume(&a);
 			redraw = 1;
 		}
+		double t = now_s();
+		if (anim) /* since the last frame that showed it running */
+			a.anim_phase = fmod(a.anim_phase + ANIM_RATE * (t - t_last), 2 * M_PI);
+		t_last = t;
 		if (redraw)
 			pending = frame(&a);
 		redraw = 0;
-		/* a frame that showed a map computing needs one more */
-		int anim = animating(&a), busy = anim || a.job.running || optimum_busy(&a) || pending;
-		timeout(a.sweep.on ? SWEEP_MS : busy ? 60 : 250);
+		/* a frame that showed a map computing needs one more; the
+		 * 250 ms of an idle wait draw nothing */
+		anim = animating(&a);
+		int busy = a.job.running || optimum_busy(&a) || pending;
+		timeout(a.sweep.on ? SWEEP_MS : busy ? 60 : anim ? ANIM_MS : 250);
 		int ch = getch();
 		if (ch == ERR) {
-			if (anim)
-				a.anim_phase += 0.35;
 			if (a.sweep.on)
 				sweep_tick(&a);
-			redraw = busy || a.sweep.on;
+			redraw = busy || anim || a.sweep.on;
 			continue;
 		}
 		/* keys that came faster than the work: handled one after the
@@ -224,5 +252,6 @@ int vsx_tui_main(const char *preset, int tour, const char *theme, int mouse)
 	mouse_release(&a);
 	endwin();
 	open_free();
+	vsx_view_prepared_free(a.prepared);
 	return stop_flag ? 128 + stop_flag : 0;
 }

@@ -23,7 +23,7 @@ static vsx_view view_of(const app *a, int which)
 {
 	vsx_view v = { .p = &a->s.p, .r = &a->live.rep, .braille = a->braille, .color = a->color,
 		       .stiffness = pane_stiffness(a), .phase = a->anim_phase, .paused = a->paused,
-		       .metric = a->metric };
+		       .metric = a->metric, .prepared = a->prepared };
 	if (a->s.pinned && a->pinned.ok) {
 		v.pin_p = &a->s.pin;
 		v.pin_r = &a->pinned.rep;

@@ -22,6 +22,7 @@
 #include "vsx/params.h"
 #include "vsx/report.h"
 #include "vsx/slider.h"
+#include "vsx/views.h"
 
 /* what a key handler did */
 enum { TUI_HANDLED = 0, TUI_QUIT = 1, TUI_IGNORED = 2 };
@@ -167,6 +168,7 @@ struct app {
 	int opt_pending;      /* O waits for opt_key to compute opt_req */
 	optreq opt_req;
 	const char *preset_path;
+	vsx_view_prepared *prepared; /* the Power pane's trajectory work (may be NULL) */
 };
 
 /* state.c: the one path of every change */

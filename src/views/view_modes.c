@@ -103,7 +103,9 @@ static void draw_chain(vsx_grid *g, int row, const chain *c, int x0, int ls, con
 		int at = x + d[b], w = (int)strlen(c->name[b]);
 		if (b > 0 || c->ground_in)
 			spring(g, row, left, at, 0, attr);
-		vsx_grid_text(g, at, row, c->name[b], fg[b], attr | VSX_ATTR_BOLD);
+		/* coloured, not bold: a bold run costs the explorer a reset of
+		 * every attribute each time an inertia moves */
+		vsx_grid_text(g, at, row, c->name[b], fg[b], attr);
 		left = at + w;
 		x += w + ls;
 	}

@@ -22,55 +22,135 @@ typedef struct {
 	double k[NPTS], pk[NPTS], pdd_now;
 } cache;
 
-static void compute(cache *c, const vsx_params *p, vsx_metric k, const vsx_param_info *ki,
-		    double klo, double khi, int n)
+/* samples of the workspaces a vsx_view_prepared keeps at most: some
+ * 12 MB (a workspace is some 50 doubles a sample) */
+#define KEEP_SAMPLES (128 * (NPTS + 1))
+
+struct vsx_view_prepared {
+	vsx_traj tr;        /* what the workspaces were prepared for */
+	double I_o, G;
+	int size, nslots;   /* samples of a workspace; NPTS + 1 kept, or 1 */
+	vsx_power *w[NPTS + 1];
+	double f[NPTS + 1]; /* the frequency each holds, 0: none */
+};
+
+vsx_view_prepared *vsx_view_prepared_alloc(void)
 {
-	vsx_traj *tr = malloc(sizeof *tr);
-	if (!tr || vsx_traj_init(tr, p, NULL)) {
-		free(tr);
-		return;
+	return calloc(1, sizeof(vsx_view_prepared));
+}
+
+static void prepared_clear(vsx_view_prepared *k)
+{
+	for (int i = 0; i < NPTS + 1; i++) {
+		vsx_power_free(k->w[i]);
+		k->w[i] = NULL;
+		k->f[i] = 0;
 	}
-	vsx_power *w = vsx_power_alloc(vsx_power_size(tr));
-	double *scratch = w ? malloc(sizeof(double) * (size_t)vsx_metric_scratch_len(w)) : NULL;
-	if (!scratch) {
-		vsx_power_free(w);
-		free(tr);
+}
+
+void vsx_view_prepared_free(vsx_view_prepared *k)
+{
+	if (k)
+		prepared_clear(k);
+	free(k);
+}
+
+static int same_traj(const vsx_traj *a, const vsx_traj *b)
+{
+	if (a->c0 != b->c0 || a->nh != b->nh)
+		return 0;
+	for (int i = 0; i < a->nh; i++)
+		if (a->a[i] != b->a[i] || a->b[i] != b->b[i])
+			return 0;
+	return 1;
+}
+
+/* k for this trajectory: what it holds, if it is for the same, else
+ * emptied; one workspace (prepared again at each frequency) unless keep
+ * and they fit */
+static void prepared_for(vsx_view_prepared *k, const vsx_traj *tr, double I_o, double G,
+			 int keep)
+{
+	int size = vsx_power_size(tr);
+	int nslots = keep && (long)size * (NPTS + 1) <= KEEP_SAMPLES ? NPTS + 1 : 1;
+	if (k->size == size && k->nslots == nslots && k->I_o == I_o && k->G == G &&
+	    same_traj(&k->tr, tr))
 		return;
+	prepared_clear(k);
+	k->tr = *tr;
+	k->I_o = I_o;
+	k->G = G;
+	k->size = size;
+	k->nslots = nslots;
+}
+
+/* the workspace of slot i prepared at frequency f; NULL: out of memory */
+static const vsx_power *prepared_at(vsx_view_prepared *k, int i, double f)
+{
+	int s = k->nslots == 1 ? 0 : i;
+	if (!k->w[s] && !(k->w[s] = vsx_power_alloc(k->size)))
+		return NULL;
+	if (k->f[s] != f) {
+		vsx_power_prepare(k->w[s], &k->tr, f, k->I_o, k->G);
+		k->f[s] = f;
 	}
-	double G = p->gravity ? p->m_o * p->g * p->l : 0;
+	return k->w[s];
+}
+
+static void sweeps(cache *c, vsx_view_prepared *k, const vsx_params *p, vsx_metric km,
+		   const vsx_param_info *ki, double klo, double khi, int n)
+{
 	vsx_power_model m;
 	vsx_drive d;
 	vsx_power_model_from_params(p, &m);
 	vsx_drive_from_params(p, &d);
 	const vsx_param_info *fi = vsx_param_find("freq_hz");
-	for (int i = 0; i < n; i++) {
+	c->f[0] = vsx_logspace(fi->lo, fi->hi, 0, n);
+	const vsx_power *w = prepared_at(k, 0, c->f[0]);
+	double *scratch = w ? malloc(sizeof(double) * (size_t)vsx_metric_scratch_len(w)) : NULL;
+	if (!scratch)
+		return;
+	for (int i = 0; i < n && w; i++) {
 		c->f[i] = vsx_logspace(fi->lo, fi->hi, i, n);
-		vsx_power_prepare(w, tr, c->f[i], p->I_o, G);
-		c->pf[i] = vsx_metric_eval(k, w, &m, &d, scratch, &c->pdd[i]);
+		if ((w = prepared_at(k, i, c->f[i])))
+			c->pf[i] = vsx_metric_eval(km, w, &m, &d, scratch, &c->pdd[i]);
 	}
-	vsx_power_prepare(w, tr, p->freq_hz, p->I_o, G);
-	vsx_metric_eval(k, w, &m, &d, scratch, &c->pdd_now);
+	if (w && (w = prepared_at(k, NPTS, p->freq_hz)))
+		vsx_metric_eval(km, w, &m, &d, scratch, &c->pdd_now);
 	vsx_params q = *p;
-	for (int i = 0; i < n; i++) {
+	for (int i = 0; i < n && w; i++) {
 		c->k[i] = klo + (khi - klo) * i / (n - 1);
 		vsx_param_put_double(&q, ki, c->k[i]);
 		vsx_power_model_from_params(&q, &m);
-		c->pk[i] = vsx_metric_eval(k, w, &m, &d, scratch, NULL);
+		c->pk[i] = vsx_metric_eval(km, w, &m, &d, scratch, NULL);
 	}
 	free(scratch);
-	vsx_power_free(w);
+}
+
+static void compute(cache *c, const vsx_params *p, vsx_metric km, const vsx_param_info *ki,
+		    double klo, double khi, int n, vsx_view_prepared *kept)
+{
+	vsx_traj *tr = malloc(sizeof *tr);
+	vsx_view_prepared *k = kept ? kept : vsx_view_prepared_alloc();
+	if (tr && k && !vsx_traj_init(tr, p, NULL)) {
+		prepared_for(k, tr, p->I_o, p->gravity ? p->m_o * p->g * p->l : 0, kept != NULL);
+		sweeps(c, k, p, km, ki, klo, khi, n);
+	}
+	if (k != kept)
+		vsx_view_prepared_free(k);
 	free(tr);
 }
 
 /* c's sweeps for p, unless it holds them */
-static void refresh(cache *c, const vsx_params *p, vsx_metric k, const vsx_slider *sl, int n)
+static void refresh(cache *c, const vsx_params *p, vsx_metric k, const vsx_slider *sl, int n,
+		    vsx_view_prepared *kept)
 {
 	if (!vsx_params_equal(&c->p, p) || c->n != n || c->which != sl->pi || c->metric != k) {
 		c->p = *p;
 		c->n = n;
 		c->which = sl->pi;
 		c->metric = k;
-		compute(c, p, k, sl->pi, sl->lo, sl->hi, n);
+		compute(c, p, k, sl->pi, sl->lo, sl->hi, n, kept);
 	}
 }
 
@@ -84,9 +164,9 @@ void vsx_view_power(const vsx_view *a, vsx_grid *g)
 	n = n < 16 ? 16 : n > NPTS ? NPTS : n;
 	vsx_metric k = vsx_view_metric_ok(a->metric) ? a->metric : VSX_MET_P_AVG;
 	const vsx_metric_info *mi = &vsx_metric_table[k];
-	refresh(&c, a->p, k, sl, n);
-	if (a->pin_p)
-		refresh(&pc, a->pin_p, k, sl, n);
+	refresh(&c, a->p, k, sl, n, a->prepared);
+	if (a->pin_p) /* drawn again only when the pin changes */
+		refresh(&pc, a->pin_p, k, sl, n, NULL);
 	int mode = a->braille ? VSX_CANVAS_BRAILLE : VSX_CANVAS_ASCII;
 	int h1 = g->rows >= 14 ? g->rows / 2 : g->rows;
 	char title1[64];
