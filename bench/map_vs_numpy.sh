@@ -6,7 +6,8 @@
 # and the accuracy of p_avg_w over a sample of the cube and of a
 # harmonics map against bench/accuracy.py's reference. Prints the ratios
 # numpy_time / vsx_time for TSV and npy, the computation time, ns a
-# formatted number and the worst relative errors, in one run.
+# formatted number and the worst relative errors, in one run; then the
+# explorer's latency and bytes table (bench/tui_latency.py).
 #
 # usage: bench/map_vs_numpy.sh [VSX_BINARY [MAP_BENCH]]
 #        (default build/vsx build/bench/map_bench)
@@ -29,7 +30,8 @@
 # vsx_time is the wall time of the whole `vsx map ... > file` process;
 # numpy_time is compute plus np.savetxt (or np.save) measured inside
 # Python (interpreter start and `import numpy` excluded, which favours
-# numpy). Exit status 1 when the tables disagree, 2 on a set-up error.
+# numpy). Exit status 1 when the tables disagree or the explorer's
+# benchmark fails, 2 on a set-up error.
 set -u
 VSX=${1:-build/vsx}
 MAP_BENCH=${2:-build/bench/map_bench}
@@ -147,11 +149,17 @@ HARM2=10/0,3/30,2/-70
 printf '  harmonics %s (no symmetry), 7^3 grid: ' "$HARM2"
 "$PY" "$HERE/accuracy.py" "$tmp/harm2.tsv" siopea --harmonics "$HARM2" | tr '\n' ' '
 echo
-echo "explorer latency and bytes: not measured here (the explorer's benchmark is issue 12's target 4)"
+echo "explorer in a pty (bench/tui_latency.py): key to screen, main thread's CPU a key, bytes a key, idle bytes a second:"
+tui=0
+"$PY" "$HERE/tui_latency.py" "$VSX" || tui=1
 
 echo "ratio numpy_time / vsx_time: TSV $np_tsv / $vsx_tsv = $(ratio "$np_tsv" "$vsx_tsv")," \
 	"npy $np_npy / $vsx_npy = $(ratio "$np_npy" "$vsx_npy") (issue targets: >= 40; npy <= 25 ms)"
 if [ "$agree" -ne 0 ]; then
 	echo "bench: the tables DISAGREE (see above)"
+	exit 1
+fi
+if [ "$tui" -ne 0 ]; then
+	echo "bench: bench/tui_latency.py failed (see above)"
 	exit 1
 fi

@@ -137,11 +137,10 @@ class Term:
     def close(self):
         os.write(self.fd, b"q")
         self.until_quiet(0.2, 2.0)
-        try:
-            os.waitpid(self.pid, 0)
-        except ChildProcessError:
-            pass
+        _, st = os.waitpid(self.pid, 0)
         os.close(self.fd)
+        if not os.WIFEXITED(st) or os.WEXITSTATUS(st):
+            sys.exit("tui_latency.py: the explorer ended with wait status %d" % st)
 
 
 def pct(xs, p):
@@ -159,6 +158,8 @@ def run(vsx, cols, rows, out):
     for p in range(7):
         t.key(b"%d" % (p + 1))
         t.settle()
+        if not t.has("pane %d: %s" % (p + 1, NAMES[p])):
+            sys.exit("tui_latency.py: pane %d is not shown at %s" % (p + 1, size))
         lat, nb, cpu = [], [], []
         for k in KEYS:
             ms, n = t.key(k)

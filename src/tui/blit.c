@@ -1,26 +1,40 @@
 /* vsx_grid and text to the ncurses screen */
 #include <curses.h>
 #include <string.h>
+#include <wchar.h>
 
 #include "tui.h"
 #include "vsx/text.h"
 
+/* each row's runs of cells of one look, as wide characters: one call a
+ * run, and no multibyte decoding in ncurses (a third of a key's time) */
 void blit_grid(const app *a, const vsx_grid *g, int row0, int col0)
 {
+	wchar_t run[512];
 	for (int r = 0; r < g->rows; r++) {
 		int y = row0 + r;
 		if (y < 0 || y >= a->rows)
 			continue;
-		for (int c = 0; c < g->cols; c++) {
+		const vsx_cell *row = &g->cells[r * g->cols];
+		for (int c = 0; c < g->cols;) {
 			int x = col0 + c;
-			if (x < 0 || x >= a->cols)
+			if (!row[c].text[0] || x < 0 || x >= a->cols) {
+				c++;
 				continue;
-			const vsx_cell *cell = &g->cells[r * g->cols + c];
-			if (!cell->text[0])
-				continue;
-			attr_t at = (attr_t)theme_attr(a, cell->fg, cell->attr);
+			}
+			attr_t at = (attr_t)theme_attr(a, row[c].fg, row[c].attr);
+			int n = 0;
+			for (; c < g->cols && col0 + c < a->cols && row[c].text[0] &&
+			       n < (int)(sizeof run / sizeof run[0]) - 1 &&
+			       (attr_t)theme_attr(a, row[c].fg, row[c].attr) == at;
+			     c++) {
+				size_t len;
+				int cp = vsx_utf8_next(row[c].text, &len);
+				run[n++] = cp < 0 ? L'?' : (wchar_t)cp;
+			}
+			run[n] = L'\0';
 			attron(at);
-			mvaddstr(y, x, cell->text);
+			mvaddnwstr(y, x, run, n);
 			attroff(at);
 		}
 	}
