@@ -28,16 +28,12 @@ Method:
   ("still"), and with the Modes pane shown and animating.
 Median and p95 (nearest rank) over the keys of a pane; cpu_ms, the
 median of the CPU time the explorer's main thread took for a key (its
-schedstat), which the machine's other work does not lengthen. VSX_BENCH_VERBOSE=1
-prints every key's time and bytes on stderr.
+schedstat), which time spent waiting for a core does not lengthen.
+VSX_BENCH_VERBOSE=1 prints every key's time and bytes on stderr.
 """
-import fcntl
 import os
-import pty
 import select
-import struct
 import sys
-import termios
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "tui"))
@@ -54,13 +50,8 @@ NAMES = ["Bode", "Modes", "Power", "Map", "Laws", "Drive", "Time"]
 
 class Term:
     def __init__(self, vsx, cols, rows, args=()):
-        pid, fd = pty.fork()
-        if pid == 0:
-            fcntl.ioctl(0, termios.TIOCSWINSZ, struct.pack("HHHH", rows, cols, 0, 0))
-            env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "TERM": "xterm-256color",
-                   "LANG": "C.UTF-8", "HOME": os.environ.get("HOME", "/tmp")}
-            os.execve(vsx, [vsx] + list(args), env)
-        self.pid, self.fd = pid, fd
+        self.pid, self.fd = vt.spawn([vsx] + list(args), cols, rows,
+                                     {"HOME": os.environ.get("HOME", "/tmp")})
         self.vt = vt.Screen(rows, cols)
         self.unread = []           # for vt, fed only when asked: not during a key
 
@@ -87,17 +78,10 @@ class Term:
 
     def read_for(self, secs):
         """every byte over secs seconds"""
-        n, end = 0, time.monotonic() + secs
-        while True:
-            left = end - time.monotonic()
-            if left <= 0:
-                return n
-            r, _, _ = select.select([self.fd], [], [], left)
-            if r:
-                data = self.read1()
-                if not data:
-                    return n
-                n += len(data)
+        got = []
+        vt.read_for(self.fd, secs, got.append)
+        self.unread += got
+        return sum(len(d) for d in got)
 
     def until_quiet(self, quiet, limit, start=None, bound=0.0):
         """bytes until `quiet` s pass without one (and no burst starts

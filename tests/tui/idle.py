@@ -6,15 +6,10 @@ left one of two panes side by side (README: a blank column between them;
 the pane area starts right of the slider panel's divider). No timing is
 checked: waits end on what the screen shows, and the quiet spells count
 bytes. Prints FAIL lines and 'checks N'; run by tests/tui/idle.sh."""
-import fcntl
 import os
-import pty
-import select
 import shutil
-import struct
 import sys
 import tempfile
-import termios
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -37,33 +32,17 @@ def check(ok, what):
 
 class Run:
     def __init__(self, vsx, home):
-        pid, fd = pty.fork()
-        if pid == 0:
-            fcntl.ioctl(0, termios.TIOCSWINSZ, struct.pack("HHHH", ROWS, COLS, 0, 0))
-            env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": home,
-                   "XDG_CONFIG_HOME": home, "TERM": "xterm-256color", "LANG": "C.UTF-8"}
-            os.execve(vsx, [vsx], env)
-        self.pid, self.fd = pid, fd
+        self.pid, self.fd = vt.spawn([vsx], COLS, ROWS, {"HOME": home, "XDG_CONFIG_HOME": home})
         self.screen = vt.Screen(ROWS, COLS)
         self.sent = 0
 
+    def take(self, data):
+        self.sent += len(data)
+        self.screen.feed(data)
+
     def pump(self, secs):
         """reads for secs; False when the explorer has ended"""
-        end = time.monotonic() + secs
-        while True:
-            left = end - time.monotonic()
-            if left <= 0:
-                return True
-            r, _, _ = select.select([self.fd], [], [], left)
-            if r:
-                try:
-                    data = os.read(self.fd, 65536)
-                except OSError:
-                    data = b""
-                if not data:
-                    return False
-                self.sent += len(data)
-                self.screen.feed(data)
+        return vt.read_for(self.fd, secs, self.take)
 
     def wait(self, what, cond):
         end = time.monotonic() + LIMIT

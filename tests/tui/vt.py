@@ -1,13 +1,52 @@
-"""A small terminal for the explorer's output: what xterm does with the
-bytes ncurses sends for TERM=xterm-256color, enough to know the screen's
-text and which cells a stretch of output wrote. Every code point takes one
-column (as in the explorer). Used by tests/tui/idle.py and
-bench/tui_latency.py; a sequence it does not know raises ValueError, so a
-check never passes on output it could not follow."""
+"""A small terminal for the explorer's output: a pty to run it in (spawn,
+read_for), and what xterm does with the bytes ncurses sends for
+TERM=xterm-256color (Screen), enough to know the screen's text and which
+cells a stretch of output wrote. Every code point takes one column (as in
+the explorer). Used by tests/tui/idle.py and bench/tui_latency.py; a
+sequence Screen does not know raises ValueError, so a check never passes
+on output it could not follow."""
 import codecs
+import fcntl
+import os
+import pty
 import re
+import select
+import struct
+import termios
+import time
 
 CSI = re.compile(rb"\x1b\[([0-?]*)([ -/]*)([@-~])")
+
+
+def spawn(argv, cols, rows, env):
+    """argv in a new pty of cols x rows (set before the exec), TERM
+    xterm-256color and LANG C.UTF-8 added to env; (pid, fd)"""
+    pid, fd = pty.fork()
+    if pid == 0:
+        fcntl.ioctl(0, termios.TIOCSWINSZ, struct.pack("HHHH", rows, cols, 0, 0))
+        env = dict(env, TERM="xterm-256color", LANG="C.UTF-8",
+                   PATH=os.environ.get("PATH", "/usr/bin:/bin"))
+        os.execve(argv[0], argv, env)
+    return pid, fd
+
+
+def read_for(fd, secs, sink):
+    """every read from fd over secs s to sink; False once the program has
+    ended (EIO on a pty)"""
+    end = time.monotonic() + secs
+    while True:
+        left = end - time.monotonic()
+        if left <= 0:
+            return True
+        r, _, _ = select.select([fd], [], [], left)
+        if r:
+            try:
+                data = os.read(fd, 65536)
+            except OSError:
+                data = b""
+            if not data:
+                return False
+            sink(data)
 
 
 class Screen:
