@@ -22,8 +22,9 @@ Method:
   worker's result, such as an optimum) belongs to it too; latency is
   from the write to the last byte of the last burst; bytes are all of
   them. The keys: Right Left Right Left on the first slider (k_s),
-  j k (the selection), 18 keys a pane;
-- idle: bytes a second over 0.5 s after each pane's keys (animation
+  j k (the selection), 24 keys a pane (so that p95, the 23rd, is not
+  the slowest);
+- idle: bytes a second over 0.3 s after each pane's keys (animation
   paused); over 3 s with layout 3 (no Modes pane) after all the panes
   ("still"), and with the Modes pane shown and animating.
 Median and p95 (nearest rank) over the keys of a pane; cpu_ms, the
@@ -43,7 +44,7 @@ QUIET = 0.030
 BOUND = 0.100
 SETTLE = 0.300
 # Right Left Right Left as xterm sends them in keypad mode, then j k
-KEYS = ([b"\x1bOC", b"\x1bOD"] * 2 + [b"j", b"k"]) * 3
+KEYS = ([b"\x1bOC", b"\x1bOD"] * 2 + [b"j", b"k"]) * 4
 VERBOSE = os.environ.get("VSX_BENCH_VERBOSE")
 NAMES = ["Bode", "Modes", "Power", "Map", "Laws", "Drive", "Time"]
 
@@ -154,7 +155,7 @@ def run(vsx, cols, rows, out):
                 print("%s pane %d key %r: %.2f ms %d bytes, cpu %.2f ms" %
                       (size, p + 1, k, ms, n, t.key_cpu), file=sys.stderr)
         t.until_quiet(SETTLE, 5.0)
-        idle = t.read_for(0.5) / 0.5
+        idle = t.read_for(0.3) / 0.3
         out.append((size, "%d %s" % (p + 1, NAMES[p]), "%.2f" % pct(lat, 50),
                     "%.2f" % pct(lat, 95), "%.2f" % pct(cpu, 50), "%d" % (sum(nb) // len(nb)),
                     "%.0f" % idle))

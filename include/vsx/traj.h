@@ -35,6 +35,8 @@ typedef struct {
 
 /* Builds the series from p (reads p->trajectory_file for "file"). */
 int vsx_traj_init(vsx_traj *tr, const vsx_params *p, vsx_err *e);
+/* 1 when a and b are the same series (c0 and the nh harmonics) */
+int vsx_traj_same(const vsx_traj *a, const vsx_traj *b);
 
 /* Reads one period of q_o in degrees (src/core/csv.h has the format):
  * uniform samples; a last sample equal to the first is dropped as the

@@ -53,7 +53,7 @@ static int pow2_at_least(int v)
 	return n;
 }
 
-int vsx_power_size(const vsx_traj *tr)
+static int size_of(const vsx_traj *tr)
 {
 	int B = tr->nh;
 	for (int np = pow2_at_least(16 * tr->nh + 256);; np *= 2) {
@@ -88,6 +88,22 @@ int vsx_power_size(const vsx_traj *tr)
 	/* products of two band-B signals need 4B; margin for the local
 	 * polynomials of the integral */
 	return pow2_at_least(6 * B + 8);
+}
+
+/* the size for tr, planned and transformed again only for a series the
+ * thread did not ask about last (the explorer asks for each pane) */
+int vsx_power_size(const vsx_traj *tr)
+{
+	static _Thread_local vsx_traj last;
+	static _Thread_local int last_n;
+	if (last_n && vsx_traj_same(&last, tr))
+		return last_n;
+	int n = size_of(tr);
+	if (n < NMAX) { /* NMAX: also out of memory, asked again next time */
+		last = *tr;
+		last_n = n;
+	}
+	return n;
 }
 
 vsx_power *vsx_power_alloc(int n)

@@ -12,6 +12,16 @@
 
 static const double DEG = M_PI / 180;
 
+int vsx_traj_same(const vsx_traj *a, const vsx_traj *b)
+{
+	if (a->c0 != b->c0 || a->nh != b->nh)
+		return 0;
+	for (int i = 0; i < a->nh; i++)
+		if (a->a[i] != b->a[i] || a->b[i] != b->b[i])
+			return 0;
+	return 1;
+}
+
 int vsx_traj_init(vsx_traj *tr, const vsx_params *p, vsx_err *e)
 {
 	memset(tr, 0, sizeof *tr);

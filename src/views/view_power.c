@@ -55,16 +55,6 @@ void vsx_view_prepared_free(vsx_view_prepared *k)
 	free(k);
 }
 
-static int same_traj(const vsx_traj *a, const vsx_traj *b)
-{
-	if (a->c0 != b->c0 || a->nh != b->nh)
-		return 0;
-	for (int i = 0; i < a->nh; i++)
-		if (a->a[i] != b->a[i] || a->b[i] != b->b[i])
-			return 0;
-	return 1;
-}
-
 /* k for this trajectory: what it holds, if it is for the same, else
  * emptied; one workspace (prepared again at each frequency) unless keep
  * and they fit */
@@ -74,7 +64,7 @@ static void prepared_for(vsx_view_prepared *k, const vsx_traj *tr, double I_o, d
 	int size = vsx_power_size(tr);
 	int nslots = keep && (long)size * (NPTS + 1) <= KEEP_SAMPLES ? NPTS + 1 : 1;
 	if (k->size == size && k->nslots == nslots && k->I_o == I_o && k->G == G &&
-	    same_traj(&k->tr, tr))
+	    vsx_traj_same(&k->tr, tr))
 		return;
 	prepared_clear(k);
 	k->tr = *tr;
