@@ -18,7 +18,7 @@ Method:
   tests/tui/vt.py, shows no "computing", and they keep the map's plane
   and the optimum's question, so neither is computed again);
 - a key: written, then every byte read until 30 ms pass without one,
-  and any later burst that starts within 100 ms of the write (a
+  and any later burst that starts within 80 ms of the write (a
   worker's result, such as an optimum) belongs to it too; latency is
   from the write to the last byte of the last burst; bytes are all of
   them. The keys: Right Left Right Left on the first slider (k_s),
@@ -41,7 +41,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import vt  # noqa: E402
 
 QUIET = 0.030
-BOUND = 0.100
+BOUND = 0.080
 SETTLE = 0.300
 # Right Left Right Left as xterm sends them in keypad mode, then j k
 KEYS = ([b"\x1bOC", b"\x1bOD"] * 2 + [b"j", b"k"]) * 4
