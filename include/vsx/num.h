@@ -10,7 +10,8 @@ int vsx_parse_double(const char *s, double *out);
 int vsx_parse_int(const char *s, long *out);
 
 /* Shortest text that reads back as the same double; "nan", "inf",
- * "-inf" for the non-finite. Returns the length written (< 32). */
+ * "-inf" for the non-finite. buf holds VSX_NUM_BUF bytes, any of which
+ * may be written; returns the text's length (< 32). */
 #define VSX_NUM_BUF 32
 int vsx_fmt_double(char *buf, double v);
 
