@@ -120,7 +120,8 @@ int write_laws(table *t, const vsx_params *p, double from, double to, int n);
 #define NPY_ALIGN 64
 #define NPY_HEADER_MAX 4096
 size_t npy_header(char *buf, size_t cap, const char *const *names, int n, size_t rows);
-char *npy_put_f8(char *o, double x); /* x little-endian at o; o + 8 */
+/* n host doubles at buf made little-endian, in place */
+void npy_to_le(char *buf, size_t n);
 
 /* map --shard K/N: the K-th of N contiguous blocks of the grid's rows */
 #define MAP_SHARDS_MAX 1000000000

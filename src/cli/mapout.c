@@ -17,7 +17,8 @@
 #define MAX_THREADS 64
 #define RING (2 * MAX_THREADS) /* chunks formatted ahead of the writer */
 
-/* the values of one axis and their text, each computed once */
+/* the values of one axis and their text with the separator after it,
+ * each computed once */
 typedef struct {
 	char (*s)[VSX_NUM_BUF];
 	unsigned char *len;
@@ -42,21 +43,61 @@ typedef struct {
 	pthread_cond_t cv;
 } pipeline;
 
-static int axis_text_init(axis_text *at, const vsx_axis *a)
+static int axis_text_init(axis_text *at, const vsx_axis *a, char sep)
 {
-	at->s = malloc(sizeof at->s[0] * (size_t)a->n);
+	at->s = calloc((size_t)a->n, sizeof at->s[0]); /* copied whole */
 	at->len = malloc((size_t)a->n);
 	at->v = malloc(sizeof at->v[0] * (size_t)a->n);
 	if (!at->s || !at->len || !at->v)
 		return -1;
 	for (int i = 0; i < a->n; i++) {
 		at->v[i] = vsx_axis_value(a, i);
-		at->len[i] = (unsigned char)vsx_fmt_double(at->s[i], at->v[i]);
+		int n = vsx_fmt_double(at->s[i], at->v[i]);
+		at->s[i][n] = sep;
+		at->len[i] = (unsigned char)(n + 1);
 	}
 	return 0;
 }
 
-static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
+/* the grid indexes of point g0 of the block, the last axis fastest */
+static void first_index(const vsx_map *m, size_t g0, int *idx)
+{
+	size_t rest = m->first + g0;
+	for (int a = m->naxes - 1; a >= 0; a--) {
+		idx[a] = (int)(rest % (size_t)m->axis[a].n);
+		rest /= (size_t)m->axis[a].n;
+	}
+}
+
+static void next_index(const vsx_map *m, int *idx)
+{
+	for (int a = m->naxes - 1; a >= 0 && ++idx[a] == m->axis[a].n; a--)
+		idx[a] = 0;
+}
+
+/* rows g0 .. g1 - 1 as host doubles at o (npy_to_le makes them the
+ * file's little-endian) */
+static size_t binary_rows(const pipeline *p, size_t g0, size_t g1, char *o)
+{
+	const vsx_map *m = p->m;
+	int na = m->naxes, nv = m->nvalues, idx[VSX_MAP_MAX_AXES];
+	char *start = o;
+	first_index(m, g0, idx);
+	for (size_t g = g0; g < g1; g++) {
+		if (g > g0)
+			next_index(m, idx);
+		for (int a = 0; a < na; a++, o += 8)
+			memcpy(o, &p->at[a].v[idx[a]], 8);
+		for (int v = 0; v < nv; v++, o += 8)
+			memcpy(o, &m->val[v][g], 8);
+	}
+	npy_to_le(start, (size_t)(g1 - g0) * (size_t)(na + nv));
+	return (size_t)(o - start);
+}
+
+/* Texts are copied VSX_NUM_BUF bytes at a time (a fixed-size copy is a
+ * few moves, not a call): the chunk's buffer has room past each row. */
+static size_t text_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 {
 	const vsx_map *m = p->m;
 	int na = m->naxes, nv = m->nvalues, idx[VSX_MAP_MAX_AXES];
@@ -65,28 +106,16 @@ static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 	char *start = o, last_s[VSX_MAP_MAX_VALUES][VSX_NUM_BUF];
 	double last[VSX_MAP_MAX_VALUES];
 	int last_len[VSX_MAP_MAX_VALUES];
+	memset(last_s, 0, sizeof last_s);
 	for (int v = 0; v < nv; v++)
 		last[v] = NAN, last_len[v] = 0;
-	size_t rest = m->first + g0;
-	for (int a = na - 1; a >= 0; a--) {
-		idx[a] = (int)(rest % (size_t)m->axis[a].n);
-		rest /= (size_t)m->axis[a].n;
-	}
+	first_index(m, g0, idx);
 	for (size_t g = g0; g < g1; g++) {
-		if (g > g0) /* the next grid point: the last axis fastest */
-			for (int a = na - 1; a >= 0 && ++idx[a] == m->axis[a].n; a--)
-				idx[a] = 0;
-		if (p->npy) {
-			for (int a = 0; a < na; a++)
-				o = npy_put_f8(o, p->at[a].v[idx[a]]);
-			for (int v = 0; v < nv; v++)
-				o = npy_put_f8(o, m->val[v][g]);
-			continue;
-		}
+		if (g > g0)
+			next_index(m, idx);
 		for (int a = 0; a < na; a++) {
-			memcpy(o, p->at[a].s[idx[a]], p->at[a].len[idx[a]]);
+			memcpy(o, p->at[a].s[idx[a]], VSX_NUM_BUF);
 			o += p->at[a].len[idx[a]];
-			*o++ = p->sep;
 		}
 		for (int v = 0; v < nv; v++) {
 			double x = m->val[v][g];
@@ -97,13 +126,18 @@ static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 					last[v] = x;
 					last_len[v] = vsx_fmt_double(last_s[v], x);
 				}
-				memcpy(o, last_s[v], (size_t)last_len[v]);
+				memcpy(o, last_s[v], VSX_NUM_BUF);
 				o += last_len[v];
 			}
 			*o++ = v + 1 < nv ? p->sep : '\n';
 		}
 	}
 	return (size_t)(o - start);
+}
+
+static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
+{
+	return p->npy ? binary_rows(p, g0, g1, o) : text_rows(p, g0, g1, o);
 }
 
 /* a formatter: takes the next chunk, waits for its slot to be written
@@ -138,15 +172,18 @@ static int write_rows(table *t, const vsx_map *m, const axis_text *at, int threa
 	p.sep = t->csv ? ',' : '\t';
 	p.npy = t->npy;
 	p.nchunks = (m->npoints + CHUNK - 1) / CHUNK;
-	p.nslots = 2 * threads;
+	if (p.npy) /* binary rows are copies, quicker made here than handed over */
+		threads = 0;
+	p.nslots = threads ? 2 * threads : 1;
 	if ((size_t)p.nslots > p.nchunks)
 		p.nslots = (int)p.nchunks;
 	pthread_mutex_init(&p.mu, NULL);
 	pthread_cond_init(&p.cv, NULL);
+	/* the longest text row, and a copy's VSX_NUM_BUF bytes past it */
 	size_t row_max = (size_t)(m->naxes + m->nvalues) * (VSX_NUM_BUF + 1) + 1;
 	int st = CLI_OK, nbuf = p.nslots;
 	for (int k = 0; k < nbuf; k++)
-		if (!(p.s[k].buf = malloc(row_max * CHUNK))) {
+		if (!(p.s[k].buf = malloc(row_max * CHUNK + VSX_NUM_BUF))) {
 			st = cli_error("map: out of memory");
 			goto out;
 		}
@@ -238,7 +275,7 @@ int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
 	axis_text at[VSX_MAP_MAX_AXES] = { { 0 } };
 	int st = CLI_OK;
 	for (int a = 0; a < naxes; a++)
-		if (axis_text_init(&at[a], &axes[a])) {
+		if (axis_text_init(&at[a], &axes[a], t->csv ? ',' : '\t')) {
 			st = cli_error("map: out of memory");
 			goto out;
 		}

@@ -29,11 +29,17 @@ size_t npy_header(char *buf, size_t cap, const char *const *names, int n, size_t
 	return total;
 }
 
-char *npy_put_f8(char *o, double x)
+void npy_to_le(char *buf, size_t n)
 {
-	unsigned long long u;
-	memcpy(&u, &x, 8);
-	for (int b = 0; b < 8; b++)
-		o[b] = (char)(u >> (8 * b));
-	return o + 8;
+#if !(defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__)
+	for (size_t i = 0; i < n; i++) {
+		unsigned long long u;
+		char *o = buf + 8 * i;
+		memcpy(&u, o, 8);
+		for (int b = 0; b < 8; b++)
+			o[b] = (char)(u >> (8 * b));
+	}
+#else
+	(void)buf, (void)n; /* already little-endian */
+#endif
 }
