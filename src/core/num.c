@@ -8,6 +8,10 @@
 
 #include "vsx/num.h"
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 static const char *skip_blank(const char *s)
 {
 	while (*s == ' ' || *s == '\t')
@@ -65,59 +69,78 @@ static const uint64_t p5[23] = {
 };
 #define E16 10000000000000000ULL
 
-/* The nearest multiple of p to x = t + r 2^-d (ties to an even one),
- * with c = t / p, in *q; whether it reads back as v, whose ulp is
- * lim 2^-d (when v's significand is 2^52, pow2, the gap below is half
- * that). */
-static inline int near_multiple(uint64_t t, uint64_t c, uint64_t r, int d, uint64_t p,
-				uint64_t lim, uint64_t pow2, uint64_t *q)
-{
-	/* branch-free: which way it rounds is a coin toss */
-	uint64_t frac = ((t - c * p) << d) + r, full = p << d, half = full >> 1;
-	uint64_t up = (frac > half) | ((frac == half) & c);
-	uint64_t err = up ? full - frac : frac;
-	*q = (c + up) * p;
-	return err << (1 + (pow2 & !up & (frac != 0))) < lim;
-}
-
 /* Exact shortest digits for 1e-5 <= v < 1e15 (nearly every value vsx
  * prints): v = M 2^E; with k such that v 10^k = N / 2^d has 17 digits
- * before the point, t = floor(v 10^k), the nearest decimals of 15, 16
- * and 17 digits are t rounded to a multiple of 100, 10 and 1. The first
- * that reads back is the shortest (v has 15.95 digits: no shorter text
- * can be nearer than the 15-digit one, and none other is within half
- * an ulp). The digits as 17 in *m, v ~ m 10^(e - 16); -1 outside the
- * range (not reached). */
-static int exact_digits(double v, uint64_t *m, int *eout)
+ * before the point, x = v 10^k = t + r / 2^d. The decimals that read
+ * back as v are the integers strictly within half an ulp of x, tl ..
+ * tu (when M is 2^52 the gap below is half the gap above). The
+ * shortest text is the nearest decimal of 15, 16 or 17 digits (x
+ * rounded to a multiple of 100, 10, 1), the first of them in tl .. tu:
+ * v has 15.95 digits, so no shorter text is nearer than the 15-digit
+ * one, and tl .. tu (under 23 wide) holds at most one multiple of 100.
+ * The digits as 17 in *m, v ~ m 10^(e - 16). */
+static void exact_digits(double v, uint64_t *m, int *eout)
 {
 	uint64_t bits;
 	memcpy(&bits, &v, sizeof bits);
 	uint64_t M = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
 	int E = (int)((bits >> 52) & 0x7ff) - 1075;
-	/* floor(log10(v)) or one less: log10(2) ~ 78913 / 2^18 */
+	/* floor(log10(v)) or one less: log10(2) ~ 78913 / 2^18; over the
+	 * range's exponents k is 1 to 22 and d 1 to 48 */
 	int e = ((E + 52) * 78913) >> 18, k = 16 - e, d = -(E + k);
-	if (k < 1 || k > 22 || d < 0 || d > 52)
-		return -1;
-	u128 N = (u128)M * p5[k], T = N >> d;
-	if (T >= 10 * E16) { /* e was one too small */
+	/* t = floor(N / 2^d) < 10^18 fits in 64 bits; r = N mod 2^d */
+	u128 N = (u128)M * p5[k];
+	uint64_t lo = (uint64_t)N, hi = (uint64_t)(N >> 64), t = lo >> d | hi << (64 - d);
+	if (t >= 10 * E16) { /* e was one too small */
 		e++, k--, d++;
 		N = (u128)M * p5[k];
-		T = N >> d;
+		lo = (uint64_t)N, hi = (uint64_t)(N >> 64);
+		t = lo >> d | hi << (64 - d);
 	}
-	uint64_t t = (uint64_t)T, r = (uint64_t)N & ((1ULL << d) - 1), q15, q16, q17;
-	uint64_t pow2 = M == 1ULL << 52;
-	int ok15 = near_multiple(t, t / 100, r, d, 100, p5[k], pow2, &q15);
-	int ok16 = near_multiple(t, t / 10, r, d, 10, p5[k], pow2, &q16);
-	near_multiple(t, t, r, d, 1, p5[k], pow2, &q17);
-	uint64_t q = ok15 ? q15 : ok16 ? q16 : q17;
+	/* branch-free from here: which way x rounds is a coin toss. An ulp
+	 * is p5[k] / 2^d (1.1 to 22.2); tl uses a bias of 16 to stay
+	 * unsigned. */
+	uint64_t r = lo & ((1ULL << d) - 1), ulp = p5[k];
+	int pow2 = M == 1ULL << 52, s = d + 1 + pow2;
+	uint64_t tu = t + ((2 * r + ulp - 1) >> (d + 1));
+	uint64_t tl = t + (((r << (1 + pow2)) + (16ULL << s) - ulp) >> s) - 15;
+	uint64_t q15 = tu / 100 * 100;
+	uint64_t c = t / 10, frac = ((t - 10 * c) << d) + r, half = 5ULL << d;
+	uint64_t q16 = 10 * (c + ((frac > half) | ((frac == half) & c)));
+	uint64_t q17 = t + ((2 * r > 1ULL << d) | ((2 * r == 1ULL << d) & t));
+	uint64_t q = q16 - tl <= tu - tl ? q16 : q17; /* tl <= q16 <= tu: one test */
+	q = q15 >= tl ? q15 : q;
 	/* rounded up to the next decade: 10^(e + 1) */
 	*m = q == 10 * E16 ? E16 : q;
 	*eout = q == 10 * E16 ? e + 1 : e;
-	return 0;
 }
 
-/* n < 10^8 as eight digit values, the first in the lowest byte (add
- * '0' to each for the text) */
+/* hi, lo < 10^8 as eight digit values each, the first in the lowest
+ * byte (add '0' to each for the text) */
+#ifdef __SSE2__
+static inline void digits16(uint32_t hi, uint32_t lo, uint64_t *dhi, uint64_t *dlo)
+{
+	/* both halves at once: x / 10000 and x % 10000, then each 4-digit
+	 * group's digits as x / 1000, x / 100, x / 10, x (mulhi by 2^16 /
+	 * 10^j, then a shift) less ten times the one before */
+	const __m128i div_pow = _mm_set_epi16(-32768, 13108, 5243, 8389, -32768, 13108, 5243, 8389);
+	const __m128i shift = _mm_set_epi16(-32768, 8192, 2048, 128, -32768, 8192, 2048, 128);
+	__m128i x = _mm_set_epi64x(lo, hi);
+	__m128i q = _mm_srli_epi64(_mm_mul_epu32(x, _mm_set1_epi32((int)0xd1b71759)), 45);
+	__m128i rem = _mm_sub_epi32(x, _mm_mul_epu32(q, _mm_set1_epi32(10000)));
+	__m128i g[2] = { _mm_unpacklo_epi16(q, rem), _mm_unpackhi_epi16(q, rem) };
+	for (int i = 0; i < 2; i++) {
+		__m128i v = _mm_slli_epi64(g[i], 2);
+		v = _mm_unpacklo_epi16(v, v);
+		v = _mm_unpacklo_epi32(v, v);
+		v = _mm_mulhi_epu16(_mm_mulhi_epu16(v, div_pow), shift);
+		g[i] = _mm_sub_epi16(v, _mm_slli_epi64(_mm_mullo_epi16(v, _mm_set1_epi16(10)), 16));
+	}
+	__m128i d = _mm_packus_epi16(g[0], g[1]);
+	*dhi = (uint64_t)_mm_cvtsi128_si64(d);
+	*dlo = (uint64_t)_mm_cvtsi128_si64(_mm_unpackhi_epi64(d, d));
+}
+#else
 static inline uint64_t digits8(uint32_t n)
 {
 	uint64_t x = n / 10000 | (uint64_t)(n % 10000) << 32;
@@ -126,6 +149,13 @@ static inline uint64_t digits8(uint32_t n)
 	uint64_t tens = ((x * 103) >> 10) & 0x000f000f000f000fULL; /* x / 10 */
 	return (x - 10 * tens) << 8 | tens;
 }
+
+static inline void digits16(uint32_t hi, uint32_t lo, uint64_t *dhi, uint64_t *dlo)
+{
+	*dhi = digits8(hi);
+	*dlo = digits8(lo);
+}
+#endif
 
 static void put64(char *o, uint64_t x)
 {
@@ -137,9 +167,8 @@ static void put64(char *o, uint64_t x)
 static char *put_fixed(char *o, uint64_t m, int e)
 {
 	const uint64_t zeros = 0x3030303030303030ULL;
-	uint64_t top = m / 100000000, first = top / 100000000;
-	uint64_t hi = digits8((uint32_t)(top - first * 100000000)),
-		 lo = digits8((uint32_t)(m - top * 100000000));
+	uint64_t top = m / 100000000, first = m / E16, hi, lo;
+	digits16((uint32_t)(top - first * 100000000), (uint32_t)(m - top * 100000000), &hi, &lo);
 	/* significant digits: trailing zeros are zero bytes at the top */
 	int nd = lo ? 17 - __builtin_clzll(lo) / 8 : hi ? 9 - __builtin_clzll(hi) / 8 : 1;
 	/* the 17 digits: a = S[0..7], b = S[8..15], c = S[16] */
@@ -171,19 +200,10 @@ static char *put_fixed(char *o, uint64_t m, int e)
 }
 #endif
 
-int vsx_fmt_double(char *buf, double v)
+/* outside the fast path: the C library's shortest "%.Ng" that reads
+ * back */
+static int fmt_general(char *buf, double v)
 {
-#ifdef FAST_FMT
-	uint64_t m;
-	int e;
-	if (fabs(v) >= 1e-5 && fabs(v) < 1e15 && exact_digits(fabs(v), &m, &e) == 0) {
-		char *o = buf;
-		*o = '-';
-		o = put_fixed(o + (v < 0), m, e);
-		*o = '\0';
-		return (int)(o - buf);
-	}
-#endif
 	if (isnan(v))
 		return snprintf(buf, VSX_NUM_BUF, "nan");
 	if (isinf(v))
@@ -196,4 +216,21 @@ int vsx_fmt_double(char *buf, double v)
 			return n;
 	}
 	return snprintf(buf, VSX_NUM_BUF, "%.17g", v);
+}
+
+int vsx_fmt_double(char *buf, double v)
+{
+#ifdef FAST_FMT
+	uint64_t m;
+	int e;
+	if (fabs(v) >= 1e-5 && fabs(v) < 1e15) {
+		exact_digits(fabs(v), &m, &e);
+		char *o = buf;
+		*o = '-';
+		o = put_fixed(o + (v < 0), m, e);
+		*o = '\0';
+		return (int)(o - buf);
+	}
+#endif
+	return fmt_general(buf, v);
 }

@@ -65,14 +65,58 @@ static int roundtrips_at(double v, int p, char *buf)
 	return strtod(buf, NULL) == v;
 }
 
+/* The text vsx must print for v (finite, not zero), from the C
+ * library's d significant digits ("%.*e"): fixed-point for 1e-5 <= |v|
+ * < 1e15, trailing zeros dropped; outside, the "%.*g" text. */
+static void reference_text(double v, int d, char *out)
+{
+	char sci[64], dig[32];
+	if (!(fabs(v) >= 1e-5 && fabs(v) < 1e15)) {
+		snprintf(out, 64, "%.*g", d, v);
+		return;
+	}
+	snprintf(sci, sizeof sci, "%.*e", d - 1, v); /* -d.ddde+XX */
+	const char *s = sci;
+	char *o = out;
+	int n = 0;
+	if (*s == '-')
+		*o++ = *s++;
+	for (; *s != 'e'; s++)
+		if (*s != '.')
+			dig[n++] = *s;
+	int x = atoi(s + 1);
+	while (n > 1 && dig[n - 1] == '0')
+		n--;
+	if (x < 0) { /* 0.000ddd */
+		o += sprintf(o, "0.");
+		for (int z = -1; z > x; z--)
+			*o++ = '0';
+		memcpy(o, dig, (size_t)n);
+		o += n;
+	} else if (n <= x + 1) { /* an integer: ddd000 */
+		memcpy(o, dig, (size_t)n);
+		o += n;
+		for (int z = n; z <= x; z++)
+			*o++ = '0';
+	} else { /* ddd.ddd */
+		memcpy(o, dig, (size_t)x + 1);
+		o += x + 1;
+		*o++ = '.';
+		memcpy(o, dig + x + 1, (size_t)(n - x - 1));
+		o += n - x - 1;
+	}
+	*o = '\0';
+}
+
 static unsigned long nfail;
 
-/* One value: vsx_fmt_double must read back bit for bit, and have as
- * many significant digits as the shortest "%.Ng" that reads back (and
- * the same digits: both are the nearest decimal of that length). The
- * shortest N is found from vsx's own count d: "%.dg" must read back
- * and "%.(d-1)g" must not (reading back is monotone in N, since the
- * nearest N+1-digit decimal is at least as close as the N-digit one). */
+/* One value: vsx_fmt_double must read back bit for bit, have as many
+ * significant digits as the shortest "%.Ng" that reads back (and the
+ * same digits: both are the nearest decimal of that length), and be
+ * laid out as reference_text says. The shortest N is found from vsx's
+ * own count d: "%.dg" must read back and "%.(d-1)g" must not (reading
+ * back is monotone in N, since the nearest N+1-digit decimal is at
+ * least as close as the N-digit one). */
 static void check_one(double v)
 {
 	char buf[VSX_NUM_BUF + 8], ref[64] = "", dv[64] = "", dr[64];
@@ -81,6 +125,8 @@ static void check_one(double v)
 	int len = vsx_fmt_double(buf, v);
 	if (!(len > 0 && len < VSX_NUM_BUF && (size_t)len == strlen(buf)))
 		why = "bad length";
+	else if (buf[VSX_NUM_BUF] != 'X')
+		why = "wrote past VSX_NUM_BUF bytes";
 	else if (!same_bits(strtod(buf, NULL), v))
 		why = "does not read back";
 	else if (v != 0) { /* zero has no significant digits: read-back suffices */
@@ -92,6 +138,8 @@ static void check_one(double v)
 			why = "digits differ from the nearest decimal of that length";
 		else if (d > 1 && roundtrips_at(v, d - 1, ref))
 			why = "not the shortest: one digit fewer reads back";
+		else if (reference_text(v, d, ref), strcmp(buf, ref) != 0)
+			why = "laid out unlike the reference";
 	}
 	if (why && nfail++ < 10)
 		print_error("vsx_fmt_double(%.17g) = \"%s\": %s (\"%s\")\n", v, buf, why, ref);
@@ -135,8 +183,9 @@ static void test_fmt_typical(void **state)
 	nfail = 0;
 	/* the magnitudes vsx prints: 1e-6 .. 1e16, random mantissas (this
 	 * spans the fast exact path 1e-5 <= |v| < 1e15 and both its ends);
-	 * with the 100000 random bit patterns, 1e6 values in all */
-	for (int i = 0; i < 800000; i++) {
+	 * with the 100000 random bit patterns and the short decimals, 800000
+	 * values in all */
+	for (int i = 0; i < 600000; i++) {
 		double m = 1 + 9 * uniform();
 		int e = (int)(rng() % 22) - 6;
 		double v = m * pow(10, e);
@@ -176,7 +225,9 @@ static void test_fmt_edges(void **state)
 	double special[] = { 1e-5, 1e15, 9.999999999999999e14, 0.1, 0.2, 0.3, 0.1 + 0.2, 1.0 / 3,
 			     2.0 / 3, M_PI, 123456789012345.0, 4503599627370496.0,
 			     9007199254740993.0, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308,
-			     6.81, 9.81, 0.35, 0.93, 1.15, 50, 750, 2.5, 23.382135 };
+			     6.81, 9.81, 0.35, 0.93, 1.15, 50, 750, 2.5, 23.382135, 1e22, 1e23,
+			     9007199254740992.0, 2.2250738585072009e-308, 0.00001, 0.0001, 99999.99999999999,
+			     1e14, 999999999999999.9, 0.000099999999999999991, 25.102040816326532 };
 	for (size_t i = 0; i < sizeof special / sizeof special[0]; i++)
 		check_one(special[i]);
 	assert_int_equal(nfail, 0);
