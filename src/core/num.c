@@ -56,9 +56,7 @@ int vsx_parse_int(const char *s, long *out)
 	return 0;
 }
 
-/* the fast path builds the text in 64-bit words, first byte lowest */
-#if defined(__SIZEOF_INT128__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-#define FAST_FMT 1
+#ifdef __SIZEOF_INT128__
 __extension__ typedef unsigned __int128 u128;
 
 static const uint64_t p5[23] = {
@@ -157,8 +155,12 @@ static inline void digits16(uint32_t hi, uint32_t lo, uint64_t *dhi, uint64_t *d
 }
 #endif
 
+/* the text is built in 64-bit words, its first byte the lowest */
 static void put64(char *o, uint64_t x)
 {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+	x = __builtin_bswap64(x);
+#endif
 	memcpy(o, &x, 8);
 }
 
@@ -220,7 +222,7 @@ static int fmt_general(char *buf, double v)
 
 int vsx_fmt_double(char *buf, double v)
 {
-#ifdef FAST_FMT
+#ifdef __SIZEOF_INT128__
 	uint64_t m;
 	int e;
 	if (fabs(v) >= 1e-5 && fabs(v) < 1e15) {
