@@ -1,7 +1,8 @@
 /* vsx map's table, a block of points at a time (memory does not grow
  * with the grid): formatter threads turn chunks of a block's rows into
  * text while the calling thread writes the finished chunks in order, so
- * the writing overlaps the formatting. */
+ * the writing overlaps the formatting; .npy rows, mere copies, are made
+ * by the calling thread between its writes. */
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
