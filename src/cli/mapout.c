@@ -60,39 +60,54 @@ static int axis_text_init(axis_text *at, const vsx_axis *a, char sep)
 	return 0;
 }
 
-/* the grid indexes of point g0 of the block, the last axis fastest */
-static void first_index(const vsx_map *m, size_t g0, int *idx)
+/* a block's rows from g0 on: what each takes, copied out of the map
+ * and the axis texts (the compiler cannot know that the stores through
+ * the output's char pointer leave those alone) */
+typedef struct {
+	int na, nv, n[VSX_MAP_MAX_AXES], idx[VSX_MAP_MAX_AXES];
+	const double *v[VSX_MAP_MAX_AXES], *val[VSX_MAP_MAX_VALUES];
+	const char (*s[VSX_MAP_MAX_AXES])[VSX_NUM_BUF];
+	const unsigned char *len[VSX_MAP_MAX_AXES];
+} row_src;
+
+static void row_src_init(row_src *rs, const pipeline *p, size_t g0)
 {
-	size_t rest = m->first + g0;
-	for (int a = m->naxes - 1; a >= 0; a--) {
-		idx[a] = (int)(rest % (size_t)m->axis[a].n);
-		rest /= (size_t)m->axis[a].n;
+	const vsx_map *m = p->m;
+	rs->na = m->naxes;
+	rs->nv = m->nvalues;
+	size_t rest = m->first + g0; /* the grid indexes, the last axis fastest */
+	for (int a = rs->na - 1; a >= 0; a--) {
+		rs->n[a] = m->axis[a].n;
+		rs->idx[a] = (int)(rest % (size_t)rs->n[a]);
+		rest /= (size_t)rs->n[a];
+		rs->v[a] = p->at[a].v;
+		rs->s[a] = (const char(*)[VSX_NUM_BUF])p->at[a].s;
+		rs->len[a] = p->at[a].len;
 	}
+	for (int v = 0; v < rs->nv; v++)
+		rs->val[v] = m->val[v];
 }
 
-static void next_index(const vsx_map *m, int *idx)
+static void row_src_next(row_src *rs)
 {
-	for (int a = m->naxes - 1; a >= 0 && ++idx[a] == m->axis[a].n; a--)
-		idx[a] = 0;
+	for (int a = rs->na - 1; a >= 0 && ++rs->idx[a] == rs->n[a]; a--)
+		rs->idx[a] = 0;
 }
 
 /* rows g0 .. g1 - 1 as host doubles at o (npy_to_le makes them the
  * file's little-endian) */
 static size_t binary_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 {
-	const vsx_map *m = p->m;
-	int na = m->naxes, nv = m->nvalues, idx[VSX_MAP_MAX_AXES];
+	row_src rs;
+	row_src_init(&rs, p, g0);
 	char *start = o;
-	first_index(m, g0, idx);
-	for (size_t g = g0; g < g1; g++) {
-		if (g > g0)
-			next_index(m, idx);
-		for (int a = 0; a < na; a++, o += 8)
-			memcpy(o, &p->at[a].v[idx[a]], 8);
-		for (int v = 0; v < nv; v++, o += 8)
-			memcpy(o, &m->val[v][g], 8);
+	for (size_t g = g0; g < g1; g++, row_src_next(&rs)) {
+		for (int a = 0; a < rs.na; a++, o += 8)
+			memcpy(o, &rs.v[a][rs.idx[a]], 8);
+		for (int v = 0; v < rs.nv; v++, o += 8)
+			memcpy(o, &rs.val[v][g], 8);
 	}
-	npy_to_le(start, (size_t)(g1 - g0) * (size_t)(na + nv));
+	npy_to_le(start, (size_t)(g1 - g0) * (size_t)(rs.na + rs.nv));
 	return (size_t)(o - start);
 }
 
@@ -100,38 +115,33 @@ static size_t binary_rows(const pipeline *p, size_t g0, size_t g1, char *o)
  * few moves, not a call): the chunk's buffer has room past each row. */
 static size_t text_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 {
-	const vsx_map *m = p->m;
-	int na = m->naxes, nv = m->nvalues, idx[VSX_MAP_MAX_AXES];
+	row_src rs;
+	row_src_init(&rs, p, g0);
 	/* a value like the direct drive's repeats row after row: its text
 	 * is kept */
-	char *start = o, last_s[VSX_MAP_MAX_VALUES][VSX_NUM_BUF];
+	char *start = o, last_s[VSX_MAP_MAX_VALUES][VSX_NUM_BUF], sep = p->sep;
 	double last[VSX_MAP_MAX_VALUES];
 	int last_len[VSX_MAP_MAX_VALUES];
 	memset(last_s, 0, sizeof last_s);
-	for (int v = 0; v < nv; v++)
+	for (int v = 0; v < rs.nv; v++)
 		last[v] = NAN, last_len[v] = 0;
-	first_index(m, g0, idx);
-	for (size_t g = g0; g < g1; g++) {
-		if (g > g0)
-			next_index(m, idx);
-		for (int a = 0; a < na; a++) {
-			memcpy(o, p->at[a].s[idx[a]], VSX_NUM_BUF);
-			o += p->at[a].len[idx[a]];
+	for (size_t g = g0; g < g1; g++, row_src_next(&rs)) {
+		for (int a = 0; a < rs.na; a++) {
+			memcpy(o, rs.s[a][rs.idx[a]], VSX_NUM_BUF);
+			o += rs.len[a][rs.idx[a]];
 		}
-		for (int v = 0; v < nv; v++) {
-			double x = m->val[v][g];
-			if (v == 0) {
-				o += vsx_fmt_double(o, x);
-			} else {
-				if (!(x == last[v])) {
-					last[v] = x;
-					last_len[v] = vsx_fmt_double(last_s[v], x);
-				}
-				memcpy(o, last_s[v], VSX_NUM_BUF);
-				o += last_len[v];
+		o += vsx_fmt_double(o, rs.val[0][g]);
+		for (int v = 1; v < rs.nv; v++) {
+			double x = rs.val[v][g];
+			if (!(x == last[v])) {
+				last[v] = x;
+				last_len[v] = vsx_fmt_double(last_s[v], x);
 			}
-			*o++ = v + 1 < nv ? p->sep : '\n';
+			*o++ = sep;
+			memcpy(o, last_s[v], VSX_NUM_BUF);
+			o += last_len[v];
 		}
+		*o++ = '\n';
 	}
 	return (size_t)(o - start);
 }
