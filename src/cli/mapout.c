@@ -1,7 +1,8 @@
 /* vsx map's table, a block of points at a time (memory does not grow
  * with the grid): formatter threads turn chunks of a block's rows into
  * text while the calling thread writes the finished chunks in order, so
- * the writing overlaps the formatting. */
+ * the writing overlaps the formatting; .npy rows, mere copies, are made
+ * by the calling thread between its writes. */
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
@@ -17,7 +18,8 @@
 #define MAX_THREADS 64
 #define RING (2 * MAX_THREADS) /* chunks formatted ahead of the writer */
 
-/* the values of one axis and their text, each computed once */
+/* the values of one axis and their text with the separator after it,
+ * each computed once */
 typedef struct {
 	char (*s)[VSX_NUM_BUF];
 	unsigned char *len;
@@ -42,68 +44,111 @@ typedef struct {
 	pthread_cond_t cv;
 } pipeline;
 
-static int axis_text_init(axis_text *at, const vsx_axis *a)
+static int axis_text_init(axis_text *at, const vsx_axis *a, char sep)
 {
-	at->s = malloc(sizeof at->s[0] * (size_t)a->n);
+	at->s = calloc((size_t)a->n, sizeof at->s[0]); /* copied whole */
 	at->len = malloc((size_t)a->n);
 	at->v = malloc(sizeof at->v[0] * (size_t)a->n);
 	if (!at->s || !at->len || !at->v)
 		return -1;
 	for (int i = 0; i < a->n; i++) {
 		at->v[i] = vsx_axis_value(a, i);
-		at->len[i] = (unsigned char)vsx_fmt_double(at->s[i], at->v[i]);
+		int n = vsx_fmt_double(at->s[i], at->v[i]);
+		at->s[i][n] = sep;
+		at->len[i] = (unsigned char)(n + 1);
 	}
 	return 0;
 }
 
-static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
+/* a block's rows from g0 on: what each takes, copied out of the map
+ * and the axis texts (the compiler cannot know that the stores through
+ * the output's char pointer leave those alone) */
+typedef struct {
+	int na, nv, n[VSX_MAP_MAX_AXES], idx[VSX_MAP_MAX_AXES];
+	const double *v[VSX_MAP_MAX_AXES], *val[VSX_MAP_MAX_VALUES];
+	const char (*s[VSX_MAP_MAX_AXES])[VSX_NUM_BUF];
+	const unsigned char *len[VSX_MAP_MAX_AXES];
+} row_src;
+
+static void row_src_init(row_src *rs, const pipeline *p, size_t g0)
 {
 	const vsx_map *m = p->m;
-	int na = m->naxes, nv = m->nvalues, idx[VSX_MAP_MAX_AXES];
+	rs->na = m->naxes;
+	rs->nv = m->nvalues;
+	size_t rest = m->first + g0; /* the grid indexes, the last axis fastest */
+	for (int a = rs->na - 1; a >= 0; a--) {
+		rs->n[a] = m->axis[a].n;
+		rs->idx[a] = (int)(rest % (size_t)rs->n[a]);
+		rest /= (size_t)rs->n[a];
+		rs->v[a] = p->at[a].v;
+		rs->s[a] = (const char(*)[VSX_NUM_BUF])p->at[a].s;
+		rs->len[a] = p->at[a].len;
+	}
+	for (int v = 0; v < rs->nv; v++)
+		rs->val[v] = m->val[v];
+}
+
+static void row_src_next(row_src *rs)
+{
+	for (int a = rs->na - 1; a >= 0 && ++rs->idx[a] == rs->n[a]; a--)
+		rs->idx[a] = 0;
+}
+
+/* rows g0 .. g1 - 1 as host doubles at o (npy_to_le makes them the
+ * file's little-endian) */
+static size_t binary_rows(const pipeline *p, size_t g0, size_t g1, char *o)
+{
+	row_src rs;
+	row_src_init(&rs, p, g0);
+	char *start = o;
+	for (size_t g = g0; g < g1; g++, row_src_next(&rs)) {
+		for (int a = 0; a < rs.na; a++, o += 8)
+			memcpy(o, &rs.v[a][rs.idx[a]], 8);
+		for (int v = 0; v < rs.nv; v++, o += 8)
+			memcpy(o, &rs.val[v][g], 8);
+	}
+	npy_to_le(start, (size_t)(g1 - g0) * (size_t)(rs.na + rs.nv));
+	return (size_t)(o - start);
+}
+
+/* Texts are copied VSX_NUM_BUF bytes at a time (a fixed-size copy is a
+ * few moves, not a call): the chunk's buffer has room past each row. */
+static size_t text_rows(const pipeline *p, size_t g0, size_t g1, char *o)
+{
+	row_src rs;
+	row_src_init(&rs, p, g0);
 	/* a value like the direct drive's repeats row after row: its text
 	 * is kept */
-	char *start = o, last_s[VSX_MAP_MAX_VALUES][VSX_NUM_BUF];
+	char *start = o, last_s[VSX_MAP_MAX_VALUES][VSX_NUM_BUF], sep = p->sep;
 	double last[VSX_MAP_MAX_VALUES];
 	int last_len[VSX_MAP_MAX_VALUES];
-	for (int v = 0; v < nv; v++)
+	memset(last_s, 0, sizeof last_s);
+	for (int v = 0; v < rs.nv; v++)
 		last[v] = NAN, last_len[v] = 0;
-	size_t rest = m->first + g0;
-	for (int a = na - 1; a >= 0; a--) {
-		idx[a] = (int)(rest % (size_t)m->axis[a].n);
-		rest /= (size_t)m->axis[a].n;
-	}
-	for (size_t g = g0; g < g1; g++) {
-		if (g > g0) /* the next grid point: the last axis fastest */
-			for (int a = na - 1; a >= 0 && ++idx[a] == m->axis[a].n; a--)
-				idx[a] = 0;
-		if (p->npy) {
-			for (int a = 0; a < na; a++)
-				o = npy_put_f8(o, p->at[a].v[idx[a]]);
-			for (int v = 0; v < nv; v++)
-				o = npy_put_f8(o, m->val[v][g]);
-			continue;
+	for (size_t g = g0; g < g1; g++, row_src_next(&rs)) {
+		for (int a = 0; a < rs.na; a++) {
+			memcpy(o, rs.s[a][rs.idx[a]], VSX_NUM_BUF);
+			o += rs.len[a][rs.idx[a]];
 		}
-		for (int a = 0; a < na; a++) {
-			memcpy(o, p->at[a].s[idx[a]], p->at[a].len[idx[a]]);
-			o += p->at[a].len[idx[a]];
-			*o++ = p->sep;
-		}
-		for (int v = 0; v < nv; v++) {
-			double x = m->val[v][g];
-			if (v == 0) {
-				o += vsx_fmt_double(o, x);
-			} else {
-				if (!(x == last[v])) {
-					last[v] = x;
-					last_len[v] = vsx_fmt_double(last_s[v], x);
-				}
-				memcpy(o, last_s[v], (size_t)last_len[v]);
-				o += last_len[v];
+		o += vsx_fmt_double(o, rs.val[0][g]);
+		for (int v = 1; v < rs.nv; v++) {
+			double x = rs.val[v][g];
+			if (!(x == last[v])) {
+				last[v] = x;
+				last_len[v] = vsx_fmt_double(last_s[v], x);
 			}
-			*o++ = v + 1 < nv ? p->sep : '\n';
+			*o++ = sep;
+			memcpy(o, last_s[v], VSX_NUM_BUF);
+			o += last_len[v];
 		}
+		*o++ = '\n';
 	}
 	return (size_t)(o - start);
+}
+
+static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
+{
+	return p->npy ? binary_rows(p, g0, g1, o) : text_rows(p, g0, g1, o);
 }
 
 /* a formatter: takes the next chunk, waits for its slot to be written
@@ -138,15 +183,18 @@ static int write_rows(table *t, const vsx_map *m, const axis_text *at, int threa
 	p.sep = t->csv ? ',' : '\t';
 	p.npy = t->npy;
 	p.nchunks = (m->npoints + CHUNK - 1) / CHUNK;
-	p.nslots = 2 * threads;
+	if (p.npy) /* binary rows are copies, quicker made here than handed over */
+		threads = 0;
+	p.nslots = threads ? 2 * threads : 1;
 	if ((size_t)p.nslots > p.nchunks)
 		p.nslots = (int)p.nchunks;
 	pthread_mutex_init(&p.mu, NULL);
 	pthread_cond_init(&p.cv, NULL);
+	/* the longest text row, and a copy's VSX_NUM_BUF bytes past it */
 	size_t row_max = (size_t)(m->naxes + m->nvalues) * (VSX_NUM_BUF + 1) + 1;
 	int st = CLI_OK, nbuf = p.nslots;
 	for (int k = 0; k < nbuf; k++)
-		if (!(p.s[k].buf = malloc(row_max * CHUNK))) {
+		if (!(p.s[k].buf = malloc(row_max * CHUNK + VSX_NUM_BUF))) {
 			st = cli_error("map: out of memory");
 			goto out;
 		}
@@ -238,7 +286,7 @@ int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
 	axis_text at[VSX_MAP_MAX_AXES] = { { 0 } };
 	int st = CLI_OK;
 	for (int a = 0; a < naxes; a++)
-		if (axis_text_init(&at[a], &axes[a])) {
+		if (axis_text_init(&at[a], &axes[a], t->csv ? ',' : '\t')) {
 			st = cli_error("map: out of memory");
 			goto out;
 		}
