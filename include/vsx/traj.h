@@ -35,6 +35,10 @@ typedef struct {
 
 /* Builds the series from p (reads p->trajectory_file for "file"). */
 int vsx_traj_init(vsx_traj *tr, const vsx_params *p, vsx_err *e);
+/* A series built from p on the heap (vsx_traj_init's errors, or VSX_ENOMEM);
+ * *out is NULL on error. vsx_traj_free releases it. */
+int vsx_traj_alloc(const vsx_params *p, vsx_traj **out, vsx_err *e);
+void vsx_traj_free(vsx_traj *tr);
 /* 1 when a and b are the same series (c0 and the nh harmonics) */
 int vsx_traj_same(const vsx_traj *a, const vsx_traj *b);
 

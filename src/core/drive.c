@@ -384,14 +384,9 @@ static int prepared(const vsx_params *p, vsx_traj **tr, vsx_power **w, double **
 {
 	*w = NULL;
 	*scratch = NULL;
-	*tr = malloc(sizeof **tr);
-	if (!*tr)
-		return vsx_err_set(e, VSX_ENOMEM, "out of memory");
-	int st = vsx_traj_init(*tr, p, e);
-	if (st) {
-		free(*tr);
+	int st = vsx_traj_alloc(p, tr, e);
+	if (st)
 		return st;
-	}
 	*w = vsx_power_alloc(vsx_power_size(*tr));
 	int len = *w ? vsx_drive_scratch_len(*w) : 0;
 	if (*w && vsx_power_scratch_len(*w) > len)
@@ -399,7 +394,7 @@ static int prepared(const vsx_params *p, vsx_traj **tr, vsx_power **w, double **
 	*scratch = *w ? malloc(sizeof(double) * (size_t)len) : NULL;
 	if (!*scratch) {
 		vsx_power_free(*w);
-		free(*tr);
+		vsx_traj_free(*tr);
 		return vsx_err_set(e, VSX_ENOMEM, "out of memory");
 	}
 	vsx_power_prepare(*w, *tr, p->freq_hz, p->I_o, p->gravity ? p->m_o * p->g * p->l : 0);
@@ -436,7 +431,7 @@ int vsx_drive_trajectory(const vsx_params *p, int npts, vsx_drive_point *spring,
 	}
 	free(scratch);
 	vsx_power_free(w);
-	free(tr);
+	vsx_traj_free(tr);
 	return VSX_OK;
 }
 
@@ -460,6 +455,6 @@ int vsx_drive_compute(const vsx_params *p, vsx_power_result *pr, vsx_drive_resul
 	vsx_drive_eval(w, &m, &d, scratch, r);
 	free(scratch);
 	vsx_power_free(w);
-	free(tr);
+	vsx_traj_free(tr);
 	return VSX_OK;
 }

@@ -27,14 +27,10 @@ int vsx_motion(const vsx_params *p, int npts, vsx_motion_point *out, vsx_err *e)
 {
 	if (npts < 1 || !out)
 		return vsx_err_set(e, VSX_EINVAL, "at least one instant");
-	vsx_traj *tr = malloc(sizeof *tr);
-	if (!tr)
-		return vsx_err_set(e, VSX_ENOMEM, "out of memory");
-	int st = vsx_traj_init(tr, p, e);
-	if (st) {
-		free(tr);
+	vsx_traj *tr;
+	int st = vsx_traj_alloc(p, &tr, e);
+	if (st)
 		return st;
-	}
 	vsx_power_model m;
 	double c[4], d[2], q[5];
 	vsx_power_model_from_params(p, &m);
@@ -56,6 +52,6 @@ int vsx_motion(const vsx_params *p, int npts, vsx_motion_point *out, vsx_err *e)
 		o->tau_o = tau;
 		o->p_dd = tau * q[1];
 	}
-	free(tr);
+	vsx_traj_free(tr);
 	return VSX_OK;
 }

@@ -429,19 +429,15 @@ void vsx_power_eval(const vsx_power *w, const vsx_power_model *m, double *scratc
 
 int vsx_power_compute(const vsx_params *p, vsx_power_result *r, vsx_err *e)
 {
-	vsx_traj *tr = malloc(sizeof *tr);
-	if (!tr)
-		return vsx_err_set(e, VSX_ENOMEM, "out of memory");
-	int st = vsx_traj_init(tr, p, e);
-	if (st) {
-		free(tr);
+	vsx_traj *tr;
+	int st = vsx_traj_alloc(p, &tr, e);
+	if (st)
 		return st;
-	}
 	vsx_power *w = vsx_power_alloc(vsx_power_size(tr));
 	double *scratch = w ? malloc(sizeof(double) * (size_t)vsx_power_scratch_len(w)) : NULL;
 	if (!scratch) {
 		vsx_power_free(w);
-		free(tr);
+		vsx_traj_free(tr);
 		return vsx_err_set(e, VSX_ENOMEM, "out of memory");
 	}
 	double G = p->gravity ? p->m_o * p->g * p->l : 0;
@@ -452,7 +448,7 @@ int vsx_power_compute(const vsx_params *p, vsx_power_result *r, vsx_err *e)
 	r->harmonics = tr->nh;
 	free(scratch);
 	vsx_power_free(w);
-	free(tr);
+	vsx_traj_free(tr);
 	return VSX_OK;
 }
 
@@ -468,15 +464,13 @@ static void harmonics(vsx_fft *f, const double *x, int n, int nh, double *out, d
 int vsx_power_spectrum(const vsx_params *p, int nh, double *q_deg, double *tau_o, double *tau_i,
 		       vsx_err *e)
 {
-	vsx_traj *tr = malloc(sizeof *tr);
-	if (!tr)
-		return -vsx_err_set(e, VSX_ENOMEM, "out of memory");
-	int st = vsx_traj_init(tr, p, e);
+	vsx_traj *tr;
+	int st = vsx_traj_alloc(p, &tr, e);
 	vsx_power *w = st ? NULL : vsx_power_alloc(vsx_power_size(tr));
 	double *ti = w ? malloc(sizeof(double) * (size_t)w->n) : NULL;
 	if (!ti) {
 		vsx_power_free(w);
-		free(tr);
+		vsx_traj_free(tr);
 		return st ? -st : -vsx_err_set(e, VSX_ENOMEM, "out of memory");
 	}
 	vsx_power_prepare(w, tr, p->freq_hz, p->I_o, p->gravity ? p->m_o * p->g * p->l : 0);
@@ -494,6 +488,6 @@ int vsx_power_spectrum(const vsx_params *p, int nh, double *q_deg, double *tau_o
 	harmonics(w->fft, ti, w->n, nh, tau_i, 1);
 	free(ti);
 	vsx_power_free(w);
-	free(tr);
+	vsx_traj_free(tr);
 	return nh;
 }

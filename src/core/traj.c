@@ -49,6 +49,24 @@ int vsx_traj_init(vsx_traj *tr, const vsx_params *p, vsx_err *e)
 	}
 }
 
+int vsx_traj_alloc(const vsx_params *p, vsx_traj **out, vsx_err *e)
+{
+	*out = malloc(sizeof **out);
+	if (!*out)
+		return vsx_err_set(e, VSX_ENOMEM, "out of memory");
+	int st = vsx_traj_init(*out, p, e);
+	if (st) {
+		free(*out);
+		*out = NULL;
+	}
+	return st;
+}
+
+void vsx_traj_free(vsx_traj *tr)
+{
+	free(tr);
+}
+
 static int cmp_double(const void *a, const void *b)
 {
 	double x = *(const double *)a, y = *(const double *)b;
