@@ -347,6 +347,28 @@ static int select_key(app *a, int dir)
 	return TUI_HANDLED;
 }
 
+/* Tab: to the topology row, and back to the slider it left (k_s where
+ * the topology has no such slider now) */
+static int tab_key(app *a)
+{
+	if (a->sel >= 0) {
+		a->tab_back = a->sliders[a->sel].pi;
+		a->sel = -1;
+		app_status(a, "topology row: left/right choose, Tab returns");
+		return TUI_HANDLED;
+	}
+	a->sel = 0;
+	for (int i = 0; i < a->nsliders; i++)
+		if (a->sliders[i].pi == a->tab_back)
+			a->sel = i;
+	if (a->sliders[a->sel].pi != a->tab_back)
+		for (int i = 0; i < a->nsliders; i++)
+			if (!strcmp(a->sliders[i].pi->name, "k_s"))
+				a->sel = i;
+	app_status(a, "%s selected", a->sliders[a->sel].pi->name);
+	return TUI_HANDLED;
+}
+
 static int value_prompt(app *a)
 {
 	if (a->sel < 0) {
@@ -367,10 +389,7 @@ static int base_key(app *a, int ch)
 	case '?': case KEY_F(1): a->scr = &screen_help; return TUI_HANDLED;
 	case KEY_UP: case 'k': return select_key(a, -1);
 	case KEY_DOWN: case 'j': return select_key(a, 1);
-	case '\t':
-		a->sel = a->sel < 0 ? 0 : -1;
-		app_status(a, a->sel < 0 ? "topology row: left/right choose, Tab returns" : "sliders");
-		return TUI_HANDLED;
+	case '\t': return tab_key(a);
 	case KEY_LEFT: case 'h': return move_slider(a, -1, 0);
 	case KEY_RIGHT: case 'l': return move_slider(a, 1, 0);
 	case KEY_SLEFT: case 'H': case KEY_NPAGE: return move_slider(a, -1, 1);

@@ -140,6 +140,7 @@ struct app {
 	vsx_slider sliders[MAX_SLIDERS];
 	int nsliders;
 	int sel;              /* selected slider; -1: the topology row */
+	const vsx_param_info *tab_back; /* the slider Tab left for the topology row */
 	int pane;             /* 0 .. NPANES-1 */
 	int paused;
 	double anim_phase;    /* rad */

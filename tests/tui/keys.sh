@@ -119,8 +119,8 @@ see k "Right from siopea: around to sea" "[sea]"
 keys k Left
 see k "Left from sea: around to siopea" "[siopea]"
 keys k Tab
-status_is k "Tab again: the sliders" '^sliders *$'
-see_re k "Tab again: the first slider selected (SioPEA: k_pi, as in the diagram)" '^> k_pi '
+status_is k "Tab again: back to the slider Tab left" '^k_s selected *$'
+see_re k "Tab again: k_s selected, as before the first Tab" '^> k_s '
 keys k u
 see k "u: back to sea" "[sea]"
 no_slider k "u to sea: no k_pi slider" k_pi
