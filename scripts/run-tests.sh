@@ -65,10 +65,7 @@ for t in $(ls -S tests/cli/*.sh 2>/dev/null); do
 	if [ $((k % 2)) = 0 ]; then one="$one $t"; else two="$two $t"; fi
 	k=$((k + 1))
 done
-# the random-key test alone afterwards, on a quiet machine (under a
-# heavy load it has seen a frame left half drawn, not yet understood)
-solo=tests/tui/monkey.sh
-tui=$(ls tests/tui/*.sh 2>/dev/null | grep -vxF "$solo")
+tui=$(ls tests/tui/*.sh 2>/dev/null)
 # shellcheck disable=SC2086 # the lists are words
 lane $one &
 # shellcheck disable=SC2086
@@ -80,7 +77,6 @@ for t in tests/cli/*.sh $tui; do
 	[ -e "$t" ] || continue
 	report "$t" # lib.sh, run by itself, tests its own helpers
 done
-[ -e "$solo" ] && run "$(name "$solo")" sh "$solo" "$B/vsx"
 if [ -f man/vsx.1 ]; then
 	run man-lint sh -c 'out=$(mandoc -Tlint -W warning man/vsx.1 2>&1); echo "$out"; [ -z "$out" ]'
 fi

@@ -80,6 +80,11 @@ zoomed() {
 	grep -v '^[[:space:]]*$' "$1" | tail -n 1 |
 		grep -qE '^(zoom \(z returns\)|save preset as:|[a-z_]+ \[[^]]*\] = |.*\.preset exists)'
 }
+# main_again: the help screen gone and the explorer's screen there, in
+# one capture (a capture can catch tmux half way through a large frame)
+main_again() {
+	! grep -q "vsx explorer: keys" "$T/screen" && header
+}
 # running NAME: the session is there and the explorer has not exited
 running() {
 	alive "$1" && [ ! -s "$T/$1.exit" ]
@@ -136,7 +141,7 @@ while read -r kind rest; do
 	fi
 	keys m Escape
 	NCHECK=$((NCHECK + 1))
-	if ! poll m "$POLL" sh -c '! grep -q "vsx explorer: keys" "$1"' sh "$T/screen" || ! header; then
+	if ! poll m "$POLL" main_again; then
 		fail "after $what: Esc from the help screen does not return to the main screen ($size); seed $SEED"
 		dump
 		break
