@@ -85,6 +85,28 @@ int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, 
 		      int nthreads, vsx_map_progress progress, void *ctx, vsx_err *e);
 void vsx_map_free(vsx_map *m);
 
+/* Given a piece of a streamed map on the thread that computed it
+ * (thread 0 to nthreads - 1, 0 the calling one): piece->first and
+ * piece->npoints say which points, piece->val[] hold them until the
+ * call returns. Non-zero stops the stream. */
+typedef int (*vsx_map_sink)(void *ctx, const vsx_map *piece, int thread);
+/* The points first .. first + count - 1 of the grid (any number of
+ * them: the memory is a piece of chunk points a thread) in consecutive
+ * pieces of chunk points (the last one shorter): piece k holds the
+ * points first + k chunk ..., each piece handed to sink once, on
+ * nthreads threads (<= 0: one per online processor) that take the
+ * pieces in increasing order, so that piece k is handed over after
+ * pieces 0 .. k - 1 have been begun; the same bits as
+ * vsx_map_run_block's. The work that depends only on the trajectory is
+ * done once a piece for each trajectory combination it meets, once in
+ * all when the trajectory keys are the first axes
+ * (vsx_map_traj_first). VSX_EINVAL "stopped" when sink stopped it. */
+int vsx_map_stream(const vsx_params *base, const vsx_axis *axes, int naxes,
+		   const vsx_map_value *values, int nvalues, size_t first, size_t count,
+		   size_t chunk, int nthreads, vsx_map_sink sink, void *ctx, vsx_err *e);
+/* 1 when no trajectory key (freq_hz, amp_deg) follows another key */
+int vsx_map_traj_first(const vsx_axis *axes, int naxes);
+
 /* Grid index of point (i0, i1, ...), axis 0 slowest; minus m->first,
  * its place in m->val[]. */
 size_t vsx_map_index(const vsx_map *m, const int *idx);

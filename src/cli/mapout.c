@@ -1,10 +1,17 @@
-/* vsx map's table, a block of points at a time (memory does not grow
- * with the grid): formatter threads turn chunks of a block's rows into
- * text while the calling thread writes the finished chunks in order, so
- * the writing overlaps the formatting; .npy rows, mere copies, are made
- * by the calling thread between its writes. */
+/* vsx map's table. Where the trajectory keys come first (or are not
+ * varied), the map is streamed: each thread computes a piece of
+ * consecutive points, turns it into rows in a slot of a ring and, when
+ * the piece is the next one to go out, writes it and every ready one
+ * after it, so that the computing, the formatting and the writing
+ * overlap and the memory is a few pieces whatever the grid. Otherwise
+ * (each trajectory prepared once for a block of points) a block is
+ * computed at once, then formatter threads turn chunks of its rows into
+ * text while the calling thread writes the finished chunks in order;
+ * .npy rows, mere copies, are made by the calling thread between its
+ * writes. */
 #include <math.h>
 #include <pthread.h>
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -15,6 +22,7 @@
 
 #define CHUNK 8192 /* rows */
 #define BLOCK ((size_t)1 << 19) /* points computed at once */
+#define PIECE 4096 /* points a streamed piece */
 #define MAX_THREADS 64
 #define RING (2 * MAX_THREADS) /* chunks formatted ahead of the writer */
 
@@ -70,9 +78,8 @@ typedef struct {
 	const unsigned char *len[VSX_MAP_MAX_AXES];
 } row_src;
 
-static void row_src_init(row_src *rs, const pipeline *p, size_t g0)
+static void row_src_init(row_src *rs, const vsx_map *m, const axis_text *at, size_t g0)
 {
-	const vsx_map *m = p->m;
 	rs->na = m->naxes;
 	rs->nv = m->nvalues;
 	size_t rest = m->first + g0; /* the grid indexes, the last axis fastest */
@@ -80,9 +87,9 @@ static void row_src_init(row_src *rs, const pipeline *p, size_t g0)
 		rs->n[a] = m->axis[a].n;
 		rs->idx[a] = (int)(rest % (size_t)rs->n[a]);
 		rest /= (size_t)rs->n[a];
-		rs->v[a] = p->at[a].v;
-		rs->s[a] = (const char(*)[VSX_NUM_BUF])p->at[a].s;
-		rs->len[a] = p->at[a].len;
+		rs->v[a] = at[a].v;
+		rs->s[a] = (const char(*)[VSX_NUM_BUF])at[a].s;
+		rs->len[a] = at[a].len;
 	}
 	for (int v = 0; v < rs->nv; v++)
 		rs->val[v] = m->val[v];
@@ -96,10 +103,10 @@ static void row_src_next(row_src *rs)
 
 /* rows g0 .. g1 - 1 as host doubles at o (npy_to_le makes them the
  * file's little-endian) */
-static size_t binary_rows(const pipeline *p, size_t g0, size_t g1, char *o)
+static size_t binary_rows(const vsx_map *m, const axis_text *at, size_t g0, size_t g1, char *o)
 {
 	row_src rs;
-	row_src_init(&rs, p, g0);
+	row_src_init(&rs, m, at, g0);
 	char *start = o;
 	for (size_t g = g0; g < g1; g++, row_src_next(&rs)) {
 		for (int a = 0; a < rs.na; a++, o += 8)
@@ -113,13 +120,14 @@ static size_t binary_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 
 /* Texts are copied VSX_NUM_BUF bytes at a time (a fixed-size copy is a
  * few moves, not a call): the chunk's buffer has room past each row. */
-static size_t text_rows(const pipeline *p, size_t g0, size_t g1, char *o)
+static size_t text_rows(const vsx_map *m, const axis_text *at, char sep, size_t g0, size_t g1,
+			char *o)
 {
 	row_src rs;
-	row_src_init(&rs, p, g0);
+	row_src_init(&rs, m, at, g0);
 	/* a value like the direct drive's repeats row after row: its text
 	 * is kept */
-	char *start = o, last_s[VSX_MAP_MAX_VALUES][VSX_NUM_BUF], sep = p->sep;
+	char *start = o, last_s[VSX_MAP_MAX_VALUES][VSX_NUM_BUF];
 	double last[VSX_MAP_MAX_VALUES];
 	int last_len[VSX_MAP_MAX_VALUES];
 	memset(last_s, 0, sizeof last_s);
@@ -146,9 +154,24 @@ static size_t text_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 	return (size_t)(o - start);
 }
 
+/* rows g0 .. g1 - 1 of m at o: .npy's or text */
+static size_t rows_of(const vsx_map *m, const axis_text *at, int npy, char sep, size_t g0,
+		      size_t g1, char *o)
+{
+	return npy ? binary_rows(m, at, g0, g1, o) : text_rows(m, at, sep, g0, g1, o);
+}
+
 static size_t format_rows(const pipeline *p, size_t g0, size_t g1, char *o)
 {
-	return p->npy ? binary_rows(p, g0, g1, o) : text_rows(p, g0, g1, o);
+	return rows_of(p->m, p->at, p->npy, p->sep, g0, g1, o);
+}
+
+/* the room rows_of needs for n rows of m: the longest text row and a
+ * copy's VSX_NUM_BUF bytes past it */
+static size_t rows_room(const vsx_map *m, size_t n)
+{
+	size_t row_max = (size_t)(m->naxes + m->nvalues) * (VSX_NUM_BUF + 1) + 1;
+	return row_max * n + VSX_NUM_BUF;
 }
 
 /* a formatter: takes the next chunk, waits for its slot to be written
@@ -190,11 +213,9 @@ static int write_rows(table *t, const vsx_map *m, const axis_text *at, int threa
 		p.nslots = (int)p.nchunks;
 	pthread_mutex_init(&p.mu, NULL);
 	pthread_cond_init(&p.cv, NULL);
-	/* the longest text row, and a copy's VSX_NUM_BUF bytes past it */
-	size_t row_max = (size_t)(m->naxes + m->nvalues) * (VSX_NUM_BUF + 1) + 1;
 	int st = CLI_OK, nbuf = p.nslots;
 	for (int k = 0; k < nbuf; k++)
-		if (!(p.s[k].buf = malloc(row_max * CHUNK + VSX_NUM_BUF))) {
+		if (!(p.s[k].buf = malloc(rows_room(m, CHUNK)))) {
 			st = cli_error("map: out of memory");
 			goto out;
 		}
@@ -231,6 +252,133 @@ out:
 		free(p.s[k].buf);
 	pthread_mutex_destroy(&p.mu);
 	pthread_cond_destroy(&p.cv);
+	return st;
+}
+
+/* the streamed table (see the top): piece k of the rows goes to slot
+ * k % nslots once piece k - nslots has been written */
+typedef struct {
+	table *t;
+	const axis_text *at;
+	char sep;
+	int npy;
+	int fd; /* the table's file descriptor, -1: written through its stream */
+	size_t first, npieces;
+	size_t written; /* pieces written */
+	int writing;    /* a thread is writing */
+	int failed;     /* a write failed: the rest is not written */
+	int nslots;
+	slot s[RING];
+	pthread_mutex_t mu;
+	pthread_cond_t cv;
+} stream;
+
+static int put(const stream *s, const char *b, size_t n)
+{
+	if (s->fd < 0)
+		return n && fwrite(b, 1, n, s->t->fp) != n ? -1 : 0;
+	while (n) {
+		ssize_t w = write(s->fd, b, n);
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0)
+			return -1;
+		b += w;
+		n -= (size_t)w;
+	}
+	return 0;
+}
+
+/* with mu held: the ready pieces in order, unless another thread is
+ * writing (it writes them then) */
+static void drain(stream *s)
+{
+	while (!s->writing && !s->failed && s->written < s->npieces) {
+		slot *sl = &s->s[s->written % (size_t)s->nslots];
+		if (sl->ready != s->written + 1)
+			break;
+		s->writing = 1;
+		pthread_mutex_unlock(&s->mu);
+		int bad = put(s, sl->buf, sl->len);
+		pthread_mutex_lock(&s->mu);
+		sl->ready = 0;
+		s->written++;
+		s->writing = 0;
+		s->failed |= bad;
+		pthread_cond_broadcast(&s->cv);
+	}
+}
+
+/* a piece from the thread that computed it: its rows into its slot,
+ * then out if it is the next one */
+static int stream_sink(void *ctx, const vsx_map *piece, int thread)
+{
+	(void)thread;
+	stream *s = ctx;
+	size_t k = (piece->first - s->first) / PIECE;
+	slot *sl = &s->s[k % (size_t)s->nslots];
+	pthread_mutex_lock(&s->mu);
+	while (k >= s->written + (size_t)s->nslots && !s->failed) {
+		drain(s);
+		if (k >= s->written + (size_t)s->nslots && !s->failed)
+			pthread_cond_wait(&s->cv, &s->mu);
+	}
+	int failed = s->failed;
+	pthread_mutex_unlock(&s->mu);
+	if (failed)
+		return 1;
+	sl->len = rows_of(piece, s->at, s->npy, s->sep, 0, piece->npoints, sl->buf);
+	pthread_mutex_lock(&s->mu);
+	sl->ready = k + 1;
+	drain(s);
+	failed = s->failed;
+	pthread_mutex_unlock(&s->mu);
+	return failed;
+}
+
+/* the grid's points g0 .. g1 - 1 streamed to t */
+static int stream_rows(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
+		       const vsx_map_value *vals, int nv, size_t g0, size_t g1, const axis_text *at,
+		       int threads)
+{
+	if (g1 <= g0) /* an empty shard */
+		return CLI_OK;
+	stream s;
+	memset(&s, 0, sizeof s);
+	s.t = t;
+	s.at = at;
+	s.sep = t->csv ? ',' : '\t';
+	s.npy = t->npy;
+	s.first = g0;
+	s.npieces = (g1 - g0 + PIECE - 1) / PIECE;
+	s.nslots = 2 * threads;
+	if ((size_t)s.nslots > s.npieces)
+		s.nslots = (int)s.npieces;
+	/* what the table holds goes first; the rows then by write(2) */
+	table_write(t, "", 0);
+	if (fflush(t->fp))
+		t->failed = 1;
+	s.fd = fileno(t->fp);
+	if (t->failed)
+		return CLI_OK;
+	vsx_map shape = { .naxes = naxes, .nvalues = nv };
+	int st = CLI_OK;
+	for (int k = 0; k < s.nslots; k++)
+		if (!(s.s[k].buf = malloc(rows_room(&shape, PIECE))))
+			st = cli_error("map: out of memory");
+	pthread_mutex_init(&s.mu, NULL);
+	pthread_cond_init(&s.cv, NULL);
+	vsx_err e;
+	if (st == CLI_OK && vsx_map_stream(p, axes, naxes, vals, nv, g0, g1 - g0, PIECE, threads,
+					    stream_sink, &s, &e) &&
+	    !s.failed)
+		st = cli_error("map: %s", e.msg);
+	if (s.failed)
+		t->failed = 1;
+	for (int k = 0; k < s.nslots; k++)
+		free(s.s[k].buf);
+	pthread_mutex_destroy(&s.mu);
+	pthread_cond_destroy(&s.cv);
 	return st;
 }
 
@@ -305,6 +453,10 @@ int write_map(table *t, const vsx_params *p, const vsx_axis *axes, int naxes,
 		table_write(t, head, n);
 	} else if (!sh || sh->k == 1) {
 		table_header(t, names, naxes + nv);
+	}
+	if (vsx_map_traj_first(axes, naxes)) {
+		st = stream_rows(t, p, axes, naxes, vals, nv, g0, g1, at, threads);
+		goto out;
 	}
 	for (size_t b = g0; b < g1 && st == CLI_OK && !t->failed; b += BLOCK) {
 		vsx_map m;

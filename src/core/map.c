@@ -167,13 +167,14 @@ typedef struct {
 } map_run;
 
 typedef struct {
-	vsx_map *m;
+	vsx_map *m; /* the block; streamed: the grid's axes and values, no points */
 	const vsx_params *base;
+	vsx_traj *shape;            /* the largest amplitude's trajectory */
 	const vsx_traj *fixed_traj; /* non-sine trajectories: shared */
 	int tax[VSX_MAP_MAX_AXES], ntax; /* trajectory axes */
 	int last;      /* the last trajectory axis, -1: none */
 	size_t suffix; /* the points of axes last + 1 ... */
-	map_run *runs; /* by trajectory combination */
+	map_run *runs; /* the block's, by trajectory combination */
 	size_t *start; /* start[r]: the points of the runs before r */
 	size_t nruns, chunk, ntasks;
 	double *values[VSX_MAP_MAX_AXES]; /* vsx_axis_value of every index */
@@ -184,6 +185,8 @@ typedef struct {
 	int need_dd_drive;  /* a drive value of the direct drive */
 	int dd_per_point;   /* the direct drive varies with a stiffness axis (gear_ratio) */
 	int peaks;          /* a peak is asked for */
+	vsx_map_sink sink;  /* streamed: where the pieces go */
+	void *ctx;
 } job;
 
 /* points whose p_avg is computed together (vsx_power_avg_many) */
@@ -191,6 +194,14 @@ typedef struct {
 
 typedef struct {
 	job *j;
+	int index;           /* 0: the calling thread */
+	vsx_map *m;          /* the points it fills: the block, or its piece */
+	const map_run *runs; /* m's runs, start and nruns as in job */
+	const size_t *start;
+	size_t nruns;
+	vsx_map piece;       /* streamed: its points, runs and start its own */
+	map_run *own_runs;
+	size_t *own_start;
 	vsx_power *w;
 	double *scratch;
 	vsx_power_model pm[BATCH]; /* of the points waiting for their p_avg */
@@ -227,28 +238,31 @@ static int by_combo(const void *a, const void *b)
 	return (x->o > y->o) - (x->o < y->o);
 }
 
-/* the block's runs in the order of their trajectory combinations, so
- * that each combination is prepared once a task */
-static int make_runs(job *j)
+/* the most runs count points from anywhere in the grid make */
+static size_t runs_max(const job *j, size_t count)
 {
-	vsx_map *m = j->m;
+	return (count - 1) / j->suffix + 2;
+}
+
+/* m's runs in the order of their trajectory combinations, so that each
+ * combination is prepared once a task; runs and start (one more) have
+ * room for runs_max(m->npoints) */
+static size_t make_runs(const job *j, const vsx_map *m, map_run *runs, size_t *start)
+{
 	size_t g1 = m->first + m->npoints - 1, o0 = m->first / j->suffix, o1 = g1 / j->suffix;
+	size_t nruns = o1 - o0 + 1;
 	int idx[VSX_MAP_MAX_AXES];
-	j->nruns = o1 - o0 + 1;
-	if (!(j->runs = malloc(sizeof j->runs[0] * j->nruns)) ||
-	    !(j->start = malloc(sizeof j->start[0] * (j->nruns + 1))))
-		return -1;
 	for (size_t o = o0; o <= o1; o++) {
 		index_of(m, 0, j->last + 1, o, idx);
-		j->runs[o - o0] = (map_run){ combo_of(j, idx), o, o == o0 ? m->first % j->suffix : 0,
-					     o == o1 ? g1 % j->suffix + 1 : j->suffix };
+		runs[o - o0] = (map_run){ combo_of(j, idx), o, o == o0 ? m->first % j->suffix : 0,
+					  o == o1 ? g1 % j->suffix + 1 : j->suffix };
 	}
 	if (j->ntax)
-		qsort(j->runs, j->nruns, sizeof j->runs[0], by_combo);
-	j->start[0] = 0;
-	for (size_t r = 0; r < j->nruns; r++)
-		j->start[r + 1] = j->start[r] + j->runs[r].s1 - j->runs[r].s0;
-	return 0;
+		qsort(runs, nruns, sizeof runs[0], by_combo);
+	start[0] = 0;
+	for (size_t r = 0; r < nruns; r++)
+		start[r + 1] = start[r] + runs[r].s1 - runs[r].s0;
+	return nruns;
 }
 
 /* how a batch of points has a value: p_avg computed for all at once,
@@ -300,7 +314,7 @@ static void prepare(worker *wk, const vsx_params *p, size_t combo)
 /* the batch's values of the points waiting into their columns */
 static void flush(worker *wk)
 {
-	vsx_map *m = wk->j->m;
+	vsx_map *m = wk->m;
 	double *first = NULL;
 	for (int v = 0; v < m->nvalues && wk->npm; v++) {
 		double *col = m->val[v] + wk->pk;
@@ -322,7 +336,7 @@ static void flush(worker *wk)
 static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_t k, int fresh)
 {
 	job *j = wk->j;
-	vsx_map *m = j->m;
+	vsx_map *m = wk->m;
 	for (int a = from; a < m->naxes; a++)
 		vsx_param_put_double(p, m->axis[a].key, j->values[a][idx[a]]);
 	size_t combo = from <= j->last || wk->current == SIZE_MAX ? combo_of(j, idx) : wk->current;
@@ -356,23 +370,22 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_
 	}
 }
 
-/* the points task * chunk ... of the block's runs in their order */
-static void run_task(worker *wk, size_t task)
+/* the points p0 .. p1 - 1 of wk->m's runs in their order */
+static void run_range(worker *wk, size_t p0, size_t p1)
 {
 	job *j = wk->j;
-	vsx_map *m = j->m;
-	size_t p0 = task * j->chunk, p1 = p0 + j->chunk < m->npoints ? p0 + j->chunk : m->npoints;
-	size_t lo = 0, hi = j->nruns; /* the run of p0: start[lo] <= p0 < start[lo + 1] */
+	vsx_map *m = wk->m;
+	size_t lo = 0, hi = wk->nruns; /* the run of p0: start[lo] <= p0 < start[lo + 1] */
 	while (hi - lo > 1) {
 		size_t mid = lo + (hi - lo) / 2;
-		*(j->start[mid] <= p0 ? &lo : &hi) = mid;
+		*(wk->start[mid] <= p0 ? &lo : &hi) = mid;
 	}
 	int idx[VSX_MAP_MAX_AXES];
 	vsx_params p = *j->base;
 	for (size_t r = lo, pos = p0; pos < p1; r++) {
-		const map_run *ru = &j->runs[r];
-		size_t s = ru->s0 + (pos - j->start[r]);
-		size_t s1 = ru->s0 + ((p1 < j->start[r + 1] ? p1 : j->start[r + 1]) - j->start[r]);
+		const map_run *ru = &wk->runs[r];
+		size_t s = ru->s0 + (pos - wk->start[r]);
+		size_t s1 = ru->s0 + ((p1 < wk->start[r + 1] ? p1 : wk->start[r + 1]) - wk->start[r]);
 		index_of(m, 0, j->last + 1, ru->o, idx);
 		index_of(m, j->last + 1, m->naxes, s, idx);
 		for (size_t s_at = s; s < s1; s++, pos++) {
@@ -386,9 +399,30 @@ static void run_task(worker *wk, size_t task)
 	flush(wk);
 }
 
-static void *work(void *arg)
+/* a block's task: its points task * chunk ... in the runs' order */
+static void run_task(worker *wk, size_t task)
 {
-	worker *wk = arg;
+	size_t p0 = task * wk->j->chunk, n = wk->m->npoints;
+	run_range(wk, p0, p0 + wk->j->chunk < n ? p0 + wk->j->chunk : n);
+}
+
+/* a streamed task: the grid's points first + task * chunk ... into the
+ * worker's piece, handed to the sink; non-zero: the sink's stop */
+static int stream_task(worker *wk, size_t task)
+{
+	job *j = wk->j;
+	vsx_map *pc = &wk->piece;
+	size_t rest = j->m->npoints - task * j->chunk;
+	pc->first = j->m->first + task * j->chunk;
+	pc->npoints = rest < j->chunk ? rest : j->chunk;
+	wk->nruns = make_runs(j, pc, wk->own_runs, wk->own_start);
+	run_range(wk, 0, pc->npoints);
+	return j->sink(j->ctx, pc, wk->index);
+}
+
+/* a thread's share of the tasks; progress: the calling thread's report */
+static void work_loop(worker *wk, vsx_map_progress progress, void *ctx)
+{
 	job *j = wk->j;
 	for (;;) {
 		if (atomic_load(&j->cancel))
@@ -396,9 +430,22 @@ static void *work(void *arg)
 		size_t t = atomic_fetch_add(&j->next, 1);
 		if (t >= j->ntasks)
 			break;
+		if (j->sink) {
+			if (stream_task(wk, t))
+				atomic_store(&j->cancel, 1);
+			continue;
+		}
 		run_task(wk, t);
 		atomic_fetch_add(&j->done, 1);
+		if (progress && progress(ctx, atomic_load(&j->done) * j->m->npoints / j->ntasks,
+					 j->m->npoints))
+			atomic_store(&j->cancel, 1);
 	}
+}
+
+static void *work(void *arg)
+{
+	work_loop(arg, NULL, NULL);
 	return NULL;
 }
 
@@ -436,9 +483,10 @@ int vsx_map_run_values(vsx_map *m, const vsx_params *base, const vsx_axis *axes,
 				 nthreads, progress, ctx, e);
 }
 
-int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int naxes,
-		      const vsx_map_value *values, int nvalues, size_t first, size_t count,
-		      int nthreads, vsx_map_progress progress, void *ctx, vsx_err *e)
+/* m's header for the points first .. first + count - 1, no values yet */
+static int map_head(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int naxes,
+		    const vsx_map_value *values, int nvalues, size_t first, size_t count,
+		    vsx_err *e)
 {
 	memset(m, 0, sizeof *m);
 	int st = vsx_map_check(base, axes, naxes, e);
@@ -447,9 +495,6 @@ int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, 
 	if (nvalues < 1 || nvalues > VSX_MAP_MAX_VALUES)
 		return vsx_err_set(e, VSX_EINVAL, "a map holds 1 to %d values", VSX_MAP_MAX_VALUES);
 	size_t total = vsx_map_total(axes, naxes);
-	if (count > VSX_MAP_MAX_POINTS)
-		return vsx_err_set(e, VSX_ELIMIT, "grid of %zu points exceeds the limit of %d points",
-				   count, VSX_MAP_MAX_POINTS);
 	if (count < 1 || first > total || count > total - first)
 		return vsx_err_set(e, VSX_EINVAL, "points %zu to %zu are not in a grid of %zu", first,
 				   first + count, total);
@@ -461,121 +506,211 @@ int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, 
 	m->npoints = count;
 	for (int i = 0; i < naxes; i++)
 		m->axis[i] = axes[i];
-	job j;
-	memset(&j, 0, sizeof j);
-	j.m = m;
-	j.base = base;
-	for (int v = 0; v < nvalues; v++) {
-		const vsx_metric_info *mi = &vsx_metric_table[values[v].metric];
-		if (mi->drive && mi->stiff && !values[v].direct)
-			j.need_drive = 1;
-		if (mi->drive && (values[v].direct || !mi->stiff))
-			j.need_dd_drive = 1;
-		if (mi->drive && vsx_metric_peak(values[v].metric))
-			j.peaks = 1;
-		if (!batched(&values[v]))
-			j.single[j.nsingle++] = v;
-	}
-	j.last = -1;
-	j.suffix = 1;
-	for (int i = 0; i < naxes; i++) {
-		if (!strcmp(axes[i].key->name, "gear_ratio"))
-			j.dd_per_point = 1;
-		if (is_traj_key(axes[i].key)) {
-			j.tax[j.ntax++] = i;
-			j.last = i;
-		}
-	}
-	for (int i = j.last + 1; i < naxes; i++)
-		j.suffix *= (size_t)axes[i].n;
+	return VSX_OK;
+}
+
+static int threads_of(int nthreads)
+{
 	if (nthreads <= 0) {
 		long c = sysconf(_SC_NPROCESSORS_ONLN);
 		nthreads = c > 0 ? (int)c : 1;
 	}
-	if (nthreads > MAX_THREADS)
-		nthreads = MAX_THREADS;
-	j.chunk = count / (size_t)(8 * nthreads) + 1;
-	if (j.chunk < 256)
-		j.chunk = 256;
-	j.ntasks = (count + j.chunk - 1) / j.chunk;
+	return nthreads > MAX_THREADS ? MAX_THREADS : nthreads;
+}
 
+static void job_free(job *j, worker *wk, int nthreads)
+{
+	if (wk)
+		for (int t = 0; t < nthreads; t++) {
+			vsx_power_free(wk[t].w);
+			free(wk[t].scratch);
+			free(wk[t].traj);
+			free(wk[t].own_runs);
+			free(wk[t].own_start);
+			for (int v = 0; v < wk[t].piece.nvalues; v++)
+				free(wk[t].piece.val[v]);
+		}
+	free(wk);
+	free(j->shape);
+	free(j->runs);
+	free(j->start);
+	for (int i = 0; i < VSX_MAP_MAX_AXES; i++)
+		free(j->values[i]);
+}
+
+/* everything but the points: what the values need, the axes' values,
+ * the trajectory and its sampling, a workspace a thread (streamed: and
+ * a piece of chunk points with its runs) */
+static int job_init(job *j, vsx_map *m, const vsx_params *base, int nthreads, size_t chunk,
+		    vsx_map_sink sink, void *ctx, worker **wkp, vsx_err *e)
+{
+	memset(j, 0, sizeof *j);
+	j->m = m;
+	j->sink = sink;
+	j->ctx = ctx;
+	j->base = base;
+	j->chunk = chunk;
+	for (int v = 0; v < m->nvalues; v++) {
+		const vsx_metric_info *mi = &vsx_metric_table[m->value[v].metric];
+		if (mi->drive && mi->stiff && !m->value[v].direct)
+			j->need_drive = 1;
+		if (mi->drive && (m->value[v].direct || !mi->stiff))
+			j->need_dd_drive = 1;
+		if (mi->drive && vsx_metric_peak(m->value[v].metric))
+			j->peaks = 1;
+		if (!batched(&m->value[v]))
+			j->single[j->nsingle++] = v;
+	}
+	j->last = -1;
+	j->suffix = 1;
+	for (int i = 0; i < m->naxes; i++) {
+		if (!strcmp(m->axis[i].key->name, "gear_ratio"))
+			j->dd_per_point = 1;
+		if (is_traj_key(m->axis[i].key)) {
+			j->tax[j->ntax++] = i;
+			j->last = i;
+		}
+	}
+	for (int i = j->last + 1; i < m->naxes; i++)
+		j->suffix *= (size_t)m->axis[i].n;
+	j->ntasks = (m->npoints + chunk - 1) / chunk;
+	worker *wk = *wkp = calloc((size_t)nthreads, sizeof *wk);
+	if (!(j->shape = malloc(sizeof *j->shape)) || !wk)
+		return vsx_err_set(e, VSX_ENOMEM, "out of memory for a grid of %zu points", m->npoints);
+	for (int i = 0; i < m->naxes; i++) {
+		if (!(j->values[i] = malloc(sizeof(double) * (size_t)m->axis[i].n)))
+			return vsx_err_set(e, VSX_ENOMEM, "out of memory");
+		for (int k = 0; k < m->axis[i].n; k++)
+			j->values[i][k] = vsx_axis_value(&m->axis[i], k);
+	}
 	/* the trajectory and the sampling it needs: for sine the largest
 	 * amplitude of the grid needs the most samples */
-	vsx_traj *shape = malloc(sizeof *shape);
-	int got = 1;
-	for (int v = 0; v < nvalues; v++)
-		got &= (m->val[v] = vsx_mem_alloc_large(sizeof(double) * count)) != NULL;
-	m->p_avg = m->val[0];
-	m->p_dd = nvalues > 1 ? m->val[1] : NULL;
-	worker *wk = calloc((size_t)nthreads, sizeof *wk);
-	pthread_t *tid = calloc((size_t)nthreads, sizeof *tid);
-	if (!shape || !got || !wk || !tid || make_runs(&j)) {
-		st = vsx_err_set(e, VSX_ENOMEM, "out of memory for a grid of %zu points", count);
-		goto out;
-	}
-	for (int i = 0; i < naxes; i++) {
-		if (!(j.values[i] = malloc(sizeof(double) * (size_t)axes[i].n))) {
-			st = vsx_err_set(e, VSX_ENOMEM, "out of memory");
-			goto out;
-		}
-		for (int k = 0; k < axes[i].n; k++)
-			j.values[i][k] = vsx_axis_value(&axes[i], k);
-	}
 	vsx_params big = *base;
-	for (int i = 0; i < naxes; i++)
-		if (!strcmp(axes[i].key->name, "amp_deg"))
-			big.amp_deg = fmax(axes[i].from, axes[i].to);
-	if ((st = vsx_traj_init(shape, &big, e)))
-		goto out;
+	for (int i = 0; i < m->naxes; i++)
+		if (!strcmp(m->axis[i].key->name, "amp_deg"))
+			big.amp_deg = fmax(m->axis[i].from, m->axis[i].to);
+	int st = vsx_traj_init(j->shape, &big, e);
+	if (st)
+		return st;
 	if (base->trajectory != VSX_TRAJ_SINE)
-		j.fixed_traj = shape;
-	int n = vsx_power_size(shape);
+		j->fixed_traj = j->shape;
+	int n = vsx_power_size(j->shape);
 	for (int t = 0; t < nthreads; t++) {
-		wk[t].j = &j;
-		wk[t].current = SIZE_MAX;
-		wk[t].w = vsx_power_alloc(n); /* FFTW plans: made before the threads run */
-		wk[t].scratch = wk[t].w ? malloc(sizeof(double) * (size_t)vsx_metric_scratch_len(wk[t].w)) : NULL;
-		wk[t].traj = malloc(sizeof(vsx_traj));
-		if (!wk[t].w || !wk[t].scratch || !wk[t].traj) {
-			st = vsx_err_set(e, VSX_ENOMEM, "out of memory");
-			goto out;
-		}
+		worker *w = &wk[t];
+		w->j = j;
+		w->index = t;
+		w->m = m;
+		w->current = SIZE_MAX;
+		w->w = vsx_power_alloc(n); /* FFTW plans: made before the threads run */
+		w->scratch = w->w ? malloc(sizeof(double) * (size_t)vsx_metric_scratch_len(w->w)) : NULL;
+		w->traj = malloc(sizeof(vsx_traj));
+		if (!w->w || !w->scratch || !w->traj)
+			return vsx_err_set(e, VSX_ENOMEM, "out of memory");
+		if (!j->sink)
+			continue;
+		size_t nr = runs_max(j, chunk);
+		w->piece = *m;
+		w->m = &w->piece;
+		w->runs = w->own_runs = malloc(sizeof w->own_runs[0] * nr);
+		w->start = w->own_start = malloc(sizeof w->own_start[0] * (nr + 1));
+		int got = w->own_runs && w->own_start;
+		for (int v = 0; v < m->nvalues; v++)
+			got &= (w->piece.val[v] = malloc(sizeof(double) * chunk)) != NULL;
+		if (!got)
+			return vsx_err_set(e, VSX_ENOMEM, "out of memory");
+		w->piece.p_avg = w->piece.val[0];
+		w->piece.p_dd = m->nvalues > 1 ? w->piece.val[1] : NULL;
 	}
+	return VSX_OK;
+}
+
+/* the tasks on nthreads threads, the calling thread one of them */
+static int job_run(job *j, worker *wk, int nthreads, vsx_map_progress progress, void *ctx)
+{
+	pthread_t tid[MAX_THREADS];
 	int started = 0;
 	for (int t = 1; t < nthreads; t++) {
 		if (pthread_create(&tid[t], NULL, work, &wk[t]))
 			break;
 		started = t;
 	}
-	/* the calling thread works too, and reports progress */
-	for (;;) {
-		size_t t = atomic_fetch_add(&j.next, 1);
-		if (t >= j.ntasks || atomic_load(&j.cancel))
-			break;
-		run_task(&wk[0], t);
-		atomic_fetch_add(&j.done, 1);
-		if (progress && progress(ctx, atomic_load(&j.done) * count / j.ntasks, count))
-			atomic_store(&j.cancel, 1);
-	}
+	work_loop(&wk[0], progress, ctx);
 	for (int t = 1; t <= started; t++)
 		pthread_join(tid[t], NULL);
-	if (atomic_load(&j.cancel))
+	return atomic_load(&j->cancel) ? -1 : 0;
+}
+
+int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, int naxes,
+		      const vsx_map_value *values, int nvalues, size_t first, size_t count,
+		      int nthreads, vsx_map_progress progress, void *ctx, vsx_err *e)
+{
+	int st = map_head(m, base, axes, naxes, values, nvalues, first, count, e);
+	if (st)
+		return st;
+	if (count > VSX_MAP_MAX_POINTS) {
+		memset(m, 0, sizeof *m);
+		return vsx_err_set(e, VSX_ELIMIT, "grid of %zu points exceeds the limit of %d points",
+				   count, VSX_MAP_MAX_POINTS);
+	}
+	nthreads = threads_of(nthreads);
+	job j;
+	worker *wk = NULL;
+	size_t chunk = count / (size_t)(8 * nthreads) + 1;
+	if ((st = job_init(&j, m, base, nthreads, chunk < 256 ? 256 : chunk, NULL, NULL, &wk, e)))
+		goto out;
+	int got = 1;
+	for (int v = 0; v < nvalues; v++)
+		got &= (m->val[v] = vsx_mem_alloc_large(sizeof(double) * count)) != NULL;
+	m->p_avg = m->val[0];
+	m->p_dd = nvalues > 1 ? m->val[1] : NULL;
+	size_t nr = runs_max(&j, count);
+	if (!got || !(j.runs = malloc(sizeof j.runs[0] * nr)) ||
+	    !(j.start = malloc(sizeof j.start[0] * (nr + 1)))) {
+		st = vsx_err_set(e, VSX_ENOMEM, "out of memory for a grid of %zu points", count);
+		goto out;
+	}
+	j.nruns = make_runs(&j, m, j.runs, j.start);
+	for (int t = 0; t < nthreads; t++) {
+		wk[t].runs = j.runs;
+		wk[t].start = j.start;
+		wk[t].nruns = j.nruns;
+	}
+	if (job_run(&j, wk, nthreads, progress, ctx))
 		st = vsx_err_set(e, VSX_EINVAL, "cancelled");
 out:
-	if (wk)
-		for (int t = 0; t < nthreads; t++) {
-			vsx_power_free(wk[t].w);
-			free(wk[t].scratch);
-			free(wk[t].traj);
-		}
-	free(wk);
-	free(tid);
-	free(shape);
-	free(j.runs);
-	free(j.start);
-	for (int i = 0; i < naxes; i++)
-		free(j.values[i]);
+	job_free(&j, wk, nthreads);
 	if (st)
 		vsx_map_free(m);
 	return st;
+}
+
+int vsx_map_stream(const vsx_params *base, const vsx_axis *axes, int naxes,
+		   const vsx_map_value *values, int nvalues, size_t first, size_t count,
+		   size_t chunk, int nthreads, vsx_map_sink sink, void *ctx, vsx_err *e)
+{
+	vsx_map m;
+	int st = map_head(&m, base, axes, naxes, values, nvalues, first, count, e);
+	if (st)
+		return st;
+	if (chunk < 1 || chunk > VSX_MAP_MAX_POINTS)
+		return vsx_err_set(e, VSX_EINVAL, "pieces of 1 to %d points", VSX_MAP_MAX_POINTS);
+	nthreads = threads_of(nthreads);
+	size_t ntasks = (count + chunk - 1) / chunk;
+	if ((size_t)nthreads > ntasks)
+		nthreads = (int)ntasks;
+	job j;
+	worker *wk = NULL;
+	st = job_init(&j, &m, base, nthreads, chunk, sink, ctx, &wk, e);
+	if (!st && job_run(&j, wk, nthreads, NULL, NULL))
+		st = vsx_err_set(e, VSX_EINVAL, "stopped");
+	job_free(&j, wk, nthreads);
+	return st;
+}
+
+int vsx_map_traj_first(const vsx_axis *axes, int naxes)
+{
+	for (int i = 1; i < naxes; i++)
+		if (is_traj_key(axes[i].key) && !is_traj_key(axes[i - 1].key))
+			return 0;
+	return 1;
 }

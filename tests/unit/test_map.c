@@ -3,6 +3,7 @@
  * vsx_power_compute gives for the same parameters (tested on its own
  * against closed forms and brute force); threads must not change a bit. */
 #include <math.h>
+#include <pthread.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -356,6 +357,104 @@ static void test_blocks_equal_whole(void **state)
 	}
 }
 
+/* what a test sink got: every piece's values at their places */
+typedef struct {
+	pthread_mutex_t mu;
+	size_t first, count, chunk, npieces;
+	int nthreads, bad, stop_at;
+	unsigned char seen[400];
+	double val[3][400];
+} collected;
+
+static int collect(void *ctx, const vsx_map *piece, int thread)
+{
+	collected *c = ctx;
+	pthread_mutex_lock(&c->mu);
+	size_t off = piece->first - c->first, k = off / c->chunk;
+	size_t want = c->count - off < c->chunk ? c->count - off : c->chunk;
+	if (piece->first < c->first || off % c->chunk || piece->npoints != want || c->seen[k] ||
+	    thread < 0 || thread >= c->nthreads || piece->nvalues != 3)
+		c->bad = 1;
+	else
+		for (int v = 0; v < 3; v++)
+			memcpy(c->val[v] + off, piece->val[v], sizeof(double) * want);
+	c->seen[k] = 1;
+	int stop = c->stop_at && (int)++c->npieces >= c->stop_at;
+	pthread_mutex_unlock(&c->mu);
+	return stop;
+}
+
+/* A streamed map (vsx_map_stream) hands over every piece once, of the
+ * size asked, with the bits of the whole run, whatever the piece size,
+ * the threads and the trajectory keys' places; a sink stops it; pieces
+ * out of the grid are refused. */
+static void test_stream_equal_whole(void **state)
+{
+	(void)state;
+	vsx_params p;
+	vsx_params_default(&p);
+	p.topology = VSX_SIOPEA;
+	const char *grids[3][6] = {
+		{ "freq_hz:0.5:3:3", "amp_deg:5:20:2", "k_s:10:750:4", "k_pi:10:750:3",
+		  "k_po:10:750:2", "gear_ratio:50:100:2" },
+		{ "k_s:10:750:4", "freq_hz:0.5:3:3", "k_pi:10:750:3", "amp_deg:5:20:2",
+		  "k_po:10:750:2", "gear_ratio:50:100:2" },
+		{ "k_s:10:750:4", "k_pi:10:750:3", "k_po:10:750:2", "gear_ratio:50:100:2",
+		  "amp_deg:5:20:2", "freq_hz:0.5:3:3" },
+	};
+	vsx_map_value v[3] = { { VSX_MET_P_AVG, 0 }, { VSX_MET_P_ELEC, 0 }, { VSX_MET_P_ELEC, 1 } };
+	for (int g = 0; g < 3; g++) {
+		vsx_axis ax[6];
+		for (int a = 0; a < 6; a++)
+			ax[a] = axis(grids[g][a]);
+		assert_int_equal(vsx_map_traj_first(ax, 6), g == 0);
+		vsx_map whole;
+		vsx_err e;
+		assert_int_equal(vsx_map_run_values(&whole, &p, ax, 6, v, 3, 1, NULL, NULL, &e), 0);
+		const size_t spans[2][2] = { { 0, 288 }, { 101, 187 } };
+		const size_t chunks[] = { 1, 7, 100, 288, 1000 };
+		for (int sp = 0; sp < 2; sp++)
+			for (int ch = 0; ch < 5; ch++)
+				for (int nt = 1; nt <= 3; nt++) {
+					collected c;
+					memset(&c, 0, sizeof c);
+					pthread_mutex_init(&c.mu, NULL);
+					c.first = spans[sp][0];
+					c.count = spans[sp][1];
+					c.chunk = chunks[ch];
+					c.nthreads = nt;
+					assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, c.first, c.count,
+									c.chunk, nt, collect, &c, &e), 0);
+					pthread_mutex_destroy(&c.mu);
+					assert_false(c.bad);
+					for (size_t k = 0; k < (c.count + c.chunk - 1) / c.chunk; k++)
+						assert_true(c.seen[k]);
+					for (int k = 0; k < 3; k++)
+						assert_memory_equal(c.val[k], whole.val[k] + c.first,
+								    sizeof(double) * c.count);
+				}
+		vsx_map_free(&whole);
+		collected c;
+		memset(&c, 0, sizeof c);
+		pthread_mutex_init(&c.mu, NULL);
+		c.count = 288;
+		c.chunk = 10;
+		c.nthreads = 2;
+		c.stop_at = 3;
+		assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, 0, 288, 10, 2, collect, &c, &e),
+				 VSX_EINVAL);
+		expect_contains(e.msg, "stopped");
+		assert_true(c.npieces >= 3 && c.npieces <= 4); /* the other thread's piece too */
+		assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, 200, 89, 10, 1, collect, &c, &e),
+				 VSX_EINVAL);
+		assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, 0, 0, 10, 1, collect, &c, &e),
+				 VSX_EINVAL);
+		assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, 0, 10, 0, 1, collect, &c, &e),
+				 VSX_EINVAL);
+		pthread_mutex_destroy(&c.mu);
+	}
+}
+
 typedef struct {
 	size_t calls, last, total, cancel_after;
 	int monotone;
@@ -405,6 +504,7 @@ int main(void)
 		cmocka_unit_test(test_axis_errors),
 		cmocka_unit_test(test_map_check),
 		cmocka_unit_test(test_blocks_equal_whole),
+		cmocka_unit_test(test_stream_equal_whole),
 		cmocka_unit_test(test_map_points_equal_compute),
 		cmocka_unit_test(test_map_reference_values),
 		cmocka_unit_test(test_threads_identical),
