@@ -29,7 +29,18 @@ cc_flag = $(shell $(CC) $(1) -Werror -c -x c /dev/null -o /dev/null >/dev/null 2
 CORE_PKGS = fftw3 inih nlopt
 PC_CFLAGS = $(shell $(PKG_CONFIG) --cflags $(CORE_PKGS) 2>/dev/null)
 PC_LIBS = $(shell $(PKG_CONFIG) --libs $(CORE_PKGS) 2>/dev/null)
-LDLIBS = $(PC_LIBS) -lm -pthread
+# these libraries linked statically where their archives are installed
+# (Debian's -dev packages ship them), the others (nlopt ships none, the
+# C library) as shared objects: fewer of them for every start to load
+# and relocate. STATIC_LIBS= links them all dynamically.
+STATIC_LIBS ?= fftw3 inih ncursesw tinfo
+LD_STATIC := -Wl,-Bstatic
+LD_DYNAMIC := -Wl,-Bdynamic
+lib_link = $(if $(and $(filter $(1),$(STATIC_LIBS)),$(wildcard $(shell $(CC) \
+	-print-file-name=lib$(1).a 2>/dev/null))),$(LD_STATIC) -l$(1) $(LD_DYNAMIC),-l$(1))
+# pkg-config's words, each -lNAME through lib_link
+link_words = $(foreach w,$(1),$(if $(filter -l%,$(w)),$(call lib_link,$(w:-l%=%)),$(w)))
+LDLIBS = $(call link_words,$(PC_LIBS)) -lm -pthread
 
 B = build
 CORE_SRC = $(wildcard src/core/*.c src/plot/*.c src/views/*.c)
@@ -47,7 +58,7 @@ ifneq ($(TUI_SRC),)
 TUI_PKGS = ncursesw
 endif
 TUI_CFLAGS = $(if $(TUI_PKGS),$(shell $(PKG_CONFIG) --cflags $(TUI_PKGS) 2>/dev/null))
-TUI_LIBS = $(if $(TUI_PKGS),$(shell $(PKG_CONFIG) --libs $(TUI_PKGS) 2>/dev/null))
+TUI_LIBS = $(call link_words,$(if $(TUI_PKGS),$(shell $(PKG_CONFIG) --libs $(TUI_PKGS) 2>/dev/null)))
 
 .PHONY: FORCE all deps test-deps run check unit bench install install-files uninstall clean \
 	asan valgrind fuzz fuzz-bins
