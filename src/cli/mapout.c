@@ -118,8 +118,22 @@ static size_t binary_rows(const vsx_map *m, const axis_text *at, size_t g0, size
 	return (size_t)(o - start);
 }
 
+/* the texts of the axes before the last one, one after the other at
+ * pre: their length */
+static size_t prefix_text(const row_src *rs, char *pre)
+{
+	size_t n = 0;
+	for (int a = 0; a + 1 < rs->na; a++) {
+		memcpy(pre + n, rs->s[a][rs->idx[a]], VSX_NUM_BUF);
+		n += rs->len[a][rs->idx[a]];
+	}
+	return n;
+}
+
 /* Texts are copied VSX_NUM_BUF bytes at a time (a fixed-size copy is a
- * few moves, not a call): the chunk's buffer has room past each row. */
+ * few moves, not a call): the chunk's buffer has room past each row.
+ * The axes before the last change only when the last one wraps: their
+ * texts are put together then, and copied whole. */
 static size_t text_rows(const vsx_map *m, const axis_text *at, char sep, size_t g0, size_t g1,
 			char *o)
 {
@@ -128,16 +142,25 @@ static size_t text_rows(const vsx_map *m, const axis_text *at, char sep, size_t 
 	/* a value like the direct drive's repeats row after row: its text
 	 * is kept */
 	char *start = o, last_s[VSX_MAP_MAX_VALUES][VSX_NUM_BUF];
+	char pre[VSX_MAP_MAX_AXES * VSX_NUM_BUF];
 	double last[VSX_MAP_MAX_VALUES];
 	int last_len[VSX_MAP_MAX_VALUES];
 	memset(last_s, 0, sizeof last_s);
+	memset(pre, 0, sizeof pre);
 	for (int v = 0; v < rs.nv; v++)
 		last[v] = NAN, last_len[v] = 0;
-	for (size_t g = g0; g < g1; g++, row_src_next(&rs)) {
-		for (int a = 0; a < rs.na; a++) {
-			memcpy(o, rs.s[a][rs.idx[a]], VSX_NUM_BUF);
-			o += rs.len[a][rs.idx[a]];
-		}
+	int z = rs.na - 1, zi = rs.idx[z], zn = rs.n[z];
+	const char(*zs)[VSX_NUM_BUF] = rs.s[z];
+	const unsigned char *zl = rs.len[z];
+	size_t plen = prefix_text(&rs, pre);
+	for (size_t g = g0; g < g1; g++) {
+		if (plen <= VSX_NUM_BUF)
+			memcpy(o, pre, VSX_NUM_BUF);
+		else
+			memcpy(o, pre, plen);
+		o += plen;
+		memcpy(o, zs[zi], VSX_NUM_BUF);
+		o += zl[zi];
 		o += vsx_fmt_double(o, rs.val[0][g]);
 		for (int v = 1; v < rs.nv; v++) {
 			double x = rs.val[v][g];
@@ -150,6 +173,12 @@ static size_t text_rows(const vsx_map *m, const axis_text *at, char sep, size_t 
 			o += last_len[v];
 		}
 		*o++ = '\n';
+		if (++zi == zn) { /* the last axis wraps: the next of the others */
+			zi = 0;
+			for (int a = z - 1; a >= 0 && ++rs.idx[a] == rs.n[a]; a--)
+				rs.idx[a] = 0;
+			plen = prefix_text(&rs, pre);
+		}
 	}
 	return (size_t)(o - start);
 }
