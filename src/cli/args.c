@@ -1,3 +1,4 @@
+#include <locale.h>
 #include <stdarg.h>
 #include <string.h>
 
@@ -8,12 +9,22 @@
 #include "vsx/text.h"
 #include "vsx/views.h"
 
+int cli_utf8(void)
+{
+	static int set;
+	if (!set) {
+		setlocale(LC_CTYPE, "");
+		set = 1;
+	}
+	return vsx_text_utf8_locale();
+}
+
 static void say(const char *what, const char *fmt, va_list ap)
 {
 	char msg[2048];
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	/* input quoted in a message must not drive the terminal */
-	vsx_text_sanitize(msg, sizeof msg, msg, vsx_text_utf8_locale());
+	vsx_text_sanitize(msg, sizeof msg, msg, cli_utf8());
 	fprintf(stderr, "vsx: %s%s\n", what, msg);
 }
 

@@ -104,6 +104,11 @@ void cli_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 int cli_trajectory(const vsx_params *p);
 /* "vsx: warning: ..." on stderr; the exit status stays */
 void cli_warning(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* 1 when the locale's characters are UTF-8. The locale (LC_CTYPE from
+ * the environment) is set the first time, not at the start: only the
+ * messages, the pictures and the explorer depend on it, and loading it
+ * takes about half a millisecond that a map without a message spares. */
+int cli_utf8(void);
 
 /* unused.c: a warning for each -s whose key changes nothing in what the
  * command prints (the topology or trajectory lacks it, or the command

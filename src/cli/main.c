@@ -1,5 +1,4 @@
 #include <fftw3.h>
-#include <locale.h>
 #include <signal.h>
 #include <string.h>
 
@@ -57,8 +56,10 @@ static int explorer(int argc, char **argv)
 	}
 	if (tour && preset)
 		return cli_error("--tour opens the tour's own presets: give it no PRESET");
-	if (vsx_tui_main)
+	if (vsx_tui_main) {
+		cli_utf8(); /* the explorer's text follows the locale */
 		return vsx_tui_main(preset, tour, theme, mouse);
+	}
 	if (preset || tour)
 		return cli_error("this vsx was built without the explorer");
 	help_main(stderr);
@@ -67,7 +68,6 @@ static int explorer(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-	setlocale(LC_CTYPE, "");
 	/* over a file size limit a write fails (EFBIG) instead of killing us */
 	signal(SIGXFSZ, SIG_IGN);
 	if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {

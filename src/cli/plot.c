@@ -178,7 +178,7 @@ int cmd_plot(int argc, char **argv)
 	const char *nc = getenv("NO_COLOR");
 	int color = a.color >= 0 ? a.color
 			: a.svg ? 1 : isatty(STDOUT_FILENO) && !(nc && nc[0]);
-	int braille = !a.ascii && (a.svg || vsx_text_utf8_locale());
+	int braille = !a.ascii && (a.svg || cli_utf8());
 
 	vsx_report r;
 	vsx_err e;
