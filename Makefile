@@ -88,7 +88,22 @@ $(B)/%.o: %.c $(wildcard include/vsx/*.h) $(wildcard src/*/*.h) $(B)/.flags
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CPPFLAGS) $(PC_CFLAGS) $(TUI_CFLAGS) $(ALL_CFLAGS) -c -o $@ $<
 
-$(B)/libvsxcore.a: $(CORE_OBJ)
+# FFTW's wisdom for the transforms vsx plans, made here by
+# src/gen/fftw_wisdom.c with this FFTW on this processor and taken in
+# before the first plan (src/core/fft.c): the plans skip the planner's
+# search. FFTW refuses it unless its version and SIMD are the build's.
+WISDOM_OBJ = $(B)/gen/fftw_wisdom_data.o
+$(B)/gen/fftw_wisdom: src/gen/fftw_wisdom.c $(B)/.flags
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CPPFLAGS) $(PC_CFLAGS) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(LDLIBS)
+
+$(B)/gen/fftw_wisdom_data.c: $(B)/gen/fftw_wisdom
+	$(B)/gen/fftw_wisdom >$@.new && mv -f $@.new $@
+
+$(B)/gen/fftw_wisdom_data.o: $(B)/gen/fftw_wisdom_data.c
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -c -o $@ $<
+
+$(B)/libvsxcore.a: $(CORE_OBJ) $(WISDOM_OBJ)
 	@mkdir -p $(B)
 	rm -f $@
 	ar rcs $@ $^

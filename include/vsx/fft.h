@@ -6,6 +6,12 @@
 
 typedef struct vsx_fft vsx_fft;
 
+/* 1 when FFTW took the wisdom made at build time for the sizes vsx
+ * plans (real to complex and back, powers of two from 64 to 65536):
+ * their plans then skip the planner's search (about 1.2 ms of a map's
+ * start here), the plans it picks all the same. */
+int vsx_fft_wisdom_taken(void);
+
 /* n even, >= 4. NULL when out of memory. */
 vsx_fft *vsx_fft_init(int n);
 void vsx_fft_destroy(vsx_fft *f);

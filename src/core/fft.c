@@ -15,10 +15,34 @@ struct vsx_fft {
 };
 
 static pthread_mutex_t planner = PTHREAD_MUTEX_INITIALIZER;
+static int wisdom_tried, wisdom_taken;
+
+/* With planner held: the build's wisdom, the first time. Its plans are
+ * the ones the planner's search picks (src/gen/fftw_wisdom.c made them
+ * so, and FFTW_ESTIMATE's picks do not depend on what was planned
+ * before: tests/unit/test_fft.c); FFTW refuses it unless its version
+ * and the SIMD it found on this processor are the build's. */
+static void take_wisdom(void)
+{
+	if (!wisdom_tried) {
+		wisdom_tried = 1;
+		wisdom_taken = fftw_import_wisdom_from_string(vsx_fft_wisdom);
+	}
+}
+
+int vsx_fft_wisdom_taken(void)
+{
+	pthread_mutex_lock(&planner);
+	take_wisdom();
+	int taken = wisdom_taken;
+	pthread_mutex_unlock(&planner);
+	return taken;
+}
 
 fftw_plan vsx_fft_plan_r2c(int n, double *in, fftw_complex *out)
 {
 	pthread_mutex_lock(&planner);
+	take_wisdom();
 	fftw_plan p = fftw_plan_dft_r2c_1d(n, in, out, FFTW_ESTIMATE);
 	pthread_mutex_unlock(&planner);
 	return p;
@@ -27,6 +51,7 @@ fftw_plan vsx_fft_plan_r2c(int n, double *in, fftw_complex *out)
 fftw_plan vsx_fft_plan_c2r(int n, fftw_complex *in, double *out)
 {
 	pthread_mutex_lock(&planner);
+	take_wisdom();
 	fftw_plan p = fftw_plan_dft_c2r_1d(n, in, out, FFTW_ESTIMATE);
 	pthread_mutex_unlock(&planner);
 	return p;

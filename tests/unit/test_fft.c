@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include <cmocka.h>
+#include <fftw3.h>
 
 #include "vsx/fft.h"
 
@@ -284,6 +285,58 @@ static void test_plan_in_threads(void **state)
 	assert_int_equal(job[1].bad, 0);
 }
 
+/* the plan FFTW makes for n points, real to complex (inverse 0) or back,
+ * as the core makes it, described; NULL when flags allow none */
+static char *plan_text(int n, int inverse, unsigned flags)
+{
+	double *r = fftw_alloc_real((size_t)n);
+	fftw_complex *c = fftw_alloc_complex((size_t)n / 2 + 1);
+	assert_non_null(r);
+	assert_non_null(c);
+	fftw_plan p = inverse ? fftw_plan_dft_c2r_1d(n, c, r, flags) : fftw_plan_dft_r2c_1d(n, r, c, flags);
+	char *s = p ? fftw_sprint_plan(p) : NULL;
+	if (p)
+		fftw_destroy_plan(p);
+	fftw_free(r);
+	fftw_free(c);
+	return s;
+}
+
+/* The wisdom made at build time is taken, holds a plan for every size
+ * the core plans (FFTW_WISDOM_ONLY finds one), and each is the plan
+ * the planner's own search picks with no wisdom, whether the sizes are
+ * planned from the smallest or from the largest: the plans do not
+ * depend on what was planned before, and the wisdom changes no bit.
+ * Last: it forgets the wisdom. */
+static void test_wisdom_plans(void **state)
+{
+	(void)state;
+	assert_true(vsx_fft_wisdom_taken());
+	enum { K = 11 }; /* 64 .. 65536 */
+	char *wise[K][2];
+	for (int k = 0; k < K; k++)
+		for (int inv = 0; inv < 2; inv++)
+			if (!(wise[k][inv] = plan_text(64 << k, inv, FFTW_ESTIMATE | FFTW_WISDOM_ONLY)))
+				fail_msg("no wisdom for %d points, %s", 64 << k, inv ? "c2r" : "r2c");
+	for (int pass = 0; pass < 2; pass++) {
+		fftw_forget_wisdom();
+		for (int j = 0; j < K; j++) {
+			int k = pass ? K - 1 - j : j;
+			for (int inv = 0; inv < 2; inv++) {
+				char *s = plan_text(64 << k, inv, FFTW_ESTIMATE);
+				assert_non_null(s);
+				if (strcmp(s, wise[k][inv]))
+					fail_msg("%d points, %s: the planner picks\n%s\nthe wisdom\n%s", 64 << k,
+						 inv ? "c2r" : "r2c", s, wise[k][inv]);
+				free(s);
+			}
+		}
+	}
+	for (int k = 0; k < K; k++)
+		for (int inv = 0; inv < 2; inv++)
+			free(wise[k][inv]);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -295,6 +348,7 @@ int main(void)
 		cmocka_unit_test(test_harmonic),
 		cmocka_unit_test(test_synthesize),
 		cmocka_unit_test(test_plan_in_threads),
+		cmocka_unit_test(test_wisdom_plans),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
