@@ -391,21 +391,23 @@ static int stream_rows(table *t, const vsx_params *p, const vsx_axis *axes, int 
 	if (t->failed)
 		return CLI_OK;
 	vsx_map shape = { .naxes = naxes, .nvalues = nv };
-	int st = CLI_OK;
+	size_t room = rows_room(&shape, PIECE);
+	char *bufs = malloc(room * (size_t)s.nslots); /* the slots' rows, one block */
+	if (!bufs)
+		return cli_error("map: out of memory");
 	for (int k = 0; k < s.nslots; k++)
-		if (!(s.s[k].buf = malloc(rows_room(&shape, PIECE))))
-			st = cli_error("map: out of memory");
+		s.s[k].buf = bufs + room * (size_t)k;
+	int st = CLI_OK;
 	pthread_mutex_init(&s.mu, NULL);
 	pthread_cond_init(&s.cv, NULL);
 	vsx_err e;
-	if (st == CLI_OK && vsx_map_stream(p, axes, naxes, vals, nv, g0, g1 - g0, PIECE, threads,
-					    stream_sink, &s, &e) &&
+	if (vsx_map_stream(p, axes, naxes, vals, nv, g0, g1 - g0, PIECE, threads, stream_sink, &s,
+			   &e) &&
 	    !s.failed)
 		st = cli_error("map: %s", e.msg);
 	if (s.failed)
 		t->failed = 1;
-	for (int k = 0; k < s.nslots; k++)
-		free(s.s[k].buf);
+	free(bufs);
 	pthread_mutex_destroy(&s.mu);
 	pthread_cond_destroy(&s.cv);
 	return st;
