@@ -29,7 +29,18 @@ cc_flag = $(shell $(CC) $(1) -Werror -c -x c /dev/null -o /dev/null >/dev/null 2
 CORE_PKGS = fftw3 inih nlopt
 PC_CFLAGS = $(shell $(PKG_CONFIG) --cflags $(CORE_PKGS) 2>/dev/null)
 PC_LIBS = $(shell $(PKG_CONFIG) --libs $(CORE_PKGS) 2>/dev/null)
-LDLIBS = $(PC_LIBS) -lm -pthread
+# these libraries linked statically where their archives are installed
+# (Debian's -dev packages ship them), the others (nlopt ships none, the
+# C library) as shared objects: fewer of them for every start to load
+# and relocate. STATIC_LIBS= links them all dynamically.
+STATIC_LIBS ?= fftw3 inih ncursesw tinfo
+LD_STATIC := -Wl,-Bstatic
+LD_DYNAMIC := -Wl,-Bdynamic
+lib_link = $(if $(and $(filter $(1),$(STATIC_LIBS)),$(wildcard $(shell $(CC) \
+	-print-file-name=lib$(1).a 2>/dev/null))),$(LD_STATIC) -l$(1) $(LD_DYNAMIC),-l$(1))
+# pkg-config's words, each -lNAME through lib_link
+link_words = $(foreach w,$(1),$(if $(filter -l%,$(w)),$(call lib_link,$(w:-l%=%)),$(w)))
+LDLIBS = $(call link_words,$(PC_LIBS)) -lm -pthread
 
 B = build
 CORE_SRC = $(wildcard src/core/*.c src/plot/*.c src/views/*.c)
@@ -47,7 +58,7 @@ ifneq ($(TUI_SRC),)
 TUI_PKGS = ncursesw
 endif
 TUI_CFLAGS = $(if $(TUI_PKGS),$(shell $(PKG_CONFIG) --cflags $(TUI_PKGS) 2>/dev/null))
-TUI_LIBS = $(if $(TUI_PKGS),$(shell $(PKG_CONFIG) --libs $(TUI_PKGS) 2>/dev/null))
+TUI_LIBS = $(call link_words,$(if $(TUI_PKGS),$(shell $(PKG_CONFIG) --libs $(TUI_PKGS) 2>/dev/null)))
 
 .PHONY: FORCE all deps test-deps run check unit bench install install-files uninstall clean \
 	asan valgrind fuzz fuzz-bins
@@ -77,7 +88,22 @@ $(B)/%.o: %.c $(wildcard include/vsx/*.h) $(wildcard src/*/*.h) $(B)/.flags
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CPPFLAGS) $(PC_CFLAGS) $(TUI_CFLAGS) $(ALL_CFLAGS) -c -o $@ $<
 
-$(B)/libvsxcore.a: $(CORE_OBJ)
+# FFTW's wisdom for the transforms vsx plans, made here by
+# src/gen/fftw_wisdom.c with this FFTW on this processor and taken in
+# before the first plan (src/core/fft.c): the plans skip the planner's
+# search. FFTW refuses it unless its version and SIMD are the build's.
+WISDOM_OBJ = $(B)/gen/fftw_wisdom_data.o
+$(B)/gen/fftw_wisdom: src/gen/fftw_wisdom.c $(B)/.flags
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CPPFLAGS) $(PC_CFLAGS) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(LDLIBS)
+
+$(B)/gen/fftw_wisdom_data.c: $(B)/gen/fftw_wisdom
+	$(B)/gen/fftw_wisdom >$@.new && mv -f $@.new $@
+
+$(B)/gen/fftw_wisdom_data.o: $(B)/gen/fftw_wisdom_data.c
+	$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) -c -o $@ $<
+
+$(B)/libvsxcore.a: $(CORE_OBJ) $(WISDOM_OBJ)
 	@mkdir -p $(B)
 	rm -f $@
 	ar rcs $@ $^
