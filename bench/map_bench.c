@@ -6,6 +6,8 @@
  * usage: map_bench [--threads N] [--runs N] [--n POINTS_PER_AXIS]
  *                  [--simd LEVEL]  (vsx_power_simd: -1 none, 0 SSE2, 1 AVX2,
  *                                  2 AVX-512; default the widest)
+ *                  [--metric KEY]  (the map's value, both columns; default
+ *                                  p_avg_w, the default columns)
  * cpu_ms: the processor time of the fastest run, all threads. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +15,7 @@
 #include <time.h>
 
 #include "vsx/map.h"
+#include "vsx/metric.h"
 #include "vsx/num.h"
 #include "vsx/power.h"
 
@@ -28,7 +31,7 @@ static double now(void)
 	return clock_s(CLOCK_MONOTONIC);
 }
 
-static int cube(vsx_map *m, int threads, int n)
+static int cube(vsx_map *m, int threads, int n, vsx_metric metric)
 {
 	static const char *key[3] = { "k_s", "k_pi", "k_po" };
 	char spec[3][64];
@@ -43,7 +46,7 @@ static int cube(vsx_map *m, int threads, int n)
 	for (int k = 0; k < 3; k++)
 		if (vsx_axis_parse(spec[k], &ax[k], &e))
 			return fprintf(stderr, "map_bench: %s\n", e.msg), -1;
-	if (vsx_map_run(m, &p, ax, 3, threads, NULL, NULL, &e))
+	if (vsx_map_run_metric(m, &p, ax, 3, metric, threads, NULL, NULL, &e))
 		return fprintf(stderr, "map_bench: %s\n", e.msg), -1;
 	return 0;
 }
@@ -51,6 +54,7 @@ static int cube(vsx_map *m, int threads, int n)
 int main(int argc, char **argv)
 {
 	int threads = 2, runs = 7, n = 75, simd = VSX_SIMD_BEST;
+	vsx_metric metric = VSX_MET_P_AVG;
 	for (int i = 1; i + 1 < argc; i += 2) {
 		if (!strcmp(argv[i], "--threads"))
 			threads = atoi(argv[i + 1]);
@@ -60,13 +64,19 @@ int main(int argc, char **argv)
 			n = atoi(argv[i + 1]);
 		else if (!strcmp(argv[i], "--simd"))
 			simd = atoi(argv[i + 1]);
+		else if (!strcmp(argv[i], "--metric")) {
+			int k = vsx_metric_find(argv[i + 1]);
+			if (k < 0)
+				return fprintf(stderr, "map_bench: unknown metric %s\n", argv[i + 1]), 2;
+			metric = (vsx_metric)k;
+		}
 	}
 	simd = vsx_power_simd(simd);
 	vsx_map m;
 	double best = 1e9, cpu = 0;
 	for (int r = 0; r < runs; r++) {
 		double t0 = now(), c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
-		if (cube(&m, threads, n))
+		if (cube(&m, threads, n, metric))
 			return 2;
 		double t = now() - t0;
 		if (t < best)

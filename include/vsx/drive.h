@@ -52,6 +52,11 @@ void vsx_drive_direct(const vsx_power_model *m, vsx_power_model *dd);
 /* The averages alone (the peaks and ok NAN): for maps of an average */
 void vsx_drive_eval_means(const vsx_power *w, const vsx_power_model *m, const vsx_drive *d,
 			  double *scratch, vsx_drive_result *r);
+/* vsx_drive_eval_means of m[0 .. count - 1] through the one drive d
+ * into r, several at once in vector lanes (the level of vsx_power_simd):
+ * the same values */
+void vsx_drive_eval_means_many(const vsx_power *w, const vsx_power_model *m, int count,
+			       const vsx_drive *d, double *scratch, vsx_drive_result *r);
 
 /* The drive at one instant of the period */
 typedef struct {

@@ -20,10 +20,15 @@ static int words(int end)
 	return (end + 1 + 63) / 64;
 }
 
+int dsig_samples_len(const vsx_power *w)
+{
+	return 2 * (w->n + 1) + NVAR * words(w->n);
+}
+
 int dsig_scratch_len(const vsx_power *w)
 {
 	int n = w->n, nh = w->nser;
-	return 2 * (n + 1) + NVAR * words(n) + 10 * nh + 4 * (2 * nh + 1) + n + 2;
+	return dsig_samples_len(w) + 10 * nh + 4 * (2 * nh + 1) + n + 2;
 }
 
 /* cos and sin of 2 pi t / n: the table at the nearest sample and the
@@ -428,9 +433,8 @@ static void masks(dsig *s, const dlin var[NVAR], unsigned nomask)
 	}
 }
 
-void dsig_init(dsig *s, const vsx_power *w, const double c[4], const double d[2],
-	       const dlin var[NVAR], unsigned nomask, double d_fric, int lin, int half,
-	       double *scratch)
+void dsig_init_samples(dsig *s, const vsx_power *w, const double c[4], const double d[2],
+		       const dlin var[NVAR], unsigned nomask, int lin, int half, double *scratch)
 {
 	s->lin = lin;
 	int n = w->n, nser = w->nband;
@@ -449,6 +453,17 @@ void dsig_init(dsig *s, const vsx_power *w, const double c[4], const double d[2]
 	s->v = p, p += n + 1;
 	for (int k = 0; k < NVAR; k++)
 		s->chg[k] = (uint64_t *)p, p += words(n);
+	samples(s, w, c, d);
+	masks(s, var, nomask);
+}
+
+void dsig_init(dsig *s, const vsx_power *w, const double c[4], const double d[2],
+	       const dlin var[NVAR], unsigned nomask, double d_fric, int lin, int half,
+	       double *scratch)
+{
+	dsig_init_samples(s, w, c, d, var, nomask, lin, half, scratch);
+	int n = w->n;
+	double *p = scratch + dsig_samples_len(w);
 	s->ta = p, p += s->nh;
 	s->tb = p, p += s->nh;
 	s->va = p, p += s->nh;
@@ -463,8 +478,6 @@ void dsig_init(dsig *s, const vsx_power *w, const double c[4], const double d[2]
 		s->pb[k] = p, p += s->np;
 	}
 	s->ft = p;
-	samples(s, w, c, d);
-	masks(s, var, nomask);
 	int hn = n / 2;
 	const double *t0 = w->ser[TI[0]], *t1 = w->ser[TI[1]], *t2 = w->ser[TI[2]];
 	const double *t3 = w->ser[TI[3]], *q0 = w->ser[QI[0]], *q1 = w->ser[QI[1]];

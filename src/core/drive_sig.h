@@ -41,8 +41,10 @@ typedef struct {
 	double mean[NB], c0[NB];
 } dsig;
 
-/* doubles of scratch dsig_init needs */
+/* doubles of scratch dsig_init needs; dsig_init_samples the first
+ * dsig_samples_len of them */
 int dsig_scratch_len(const vsx_power *w);
+int dsig_samples_len(const vsx_power *w);
 
 /* tau = c . TI and v = d . QI over [0, T/2] (half: from the half-wave
  * symmetry) or the whole period; var: the sign functions, those in the
@@ -51,6 +53,11 @@ int dsig_scratch_len(const vsx_power *w);
 void dsig_init(dsig *s, const vsx_power *w, const double c[4], const double d[2],
 	       const dlin var[NVAR], unsigned nomask, double d_fric, int lin, int half,
 	       double *scratch);
+
+/* dsig_init's samples, masks and sizes alone (what a sweep reads; the
+ * series are the caller's): tau = c . TI, v = d . QI */
+void dsig_init_samples(dsig *s, const vsx_power *w, const double c[4], const double d[2],
+		       const dlin var[NVAR], unsigned nomask, int lin, int half, double *scratch);
 
 /* sample i (0 <= i <= end) of f */
 static inline double dsig_sample(const dsig *s, const dlin *f, int i)

@@ -184,6 +184,7 @@ typedef struct {
 	int need_dd_drive;  /* a drive value of the direct drive */
 	int dd_per_point;   /* the direct drive varies with a stiffness axis (gear_ratio) */
 	int peaks;          /* a peak is asked for */
+	int drive_many;     /* the springs' drive means by the batch */
 } job;
 
 /* points whose p_avg is computed together (vsx_power_avg_many) */
@@ -194,6 +195,8 @@ typedef struct {
 	vsx_power *w;
 	double *scratch;
 	vsx_power_model pm[BATCH]; /* of the points waiting for their p_avg */
+	vsx_drive dr[BATCH];       /* their drives, with drive_many */
+	vsx_drive_result r[BATCH]; /* flush's */
 	size_t pk;                 /* the first one's index in val */
 	int npm;
 	vsx_traj *traj;
@@ -265,6 +268,13 @@ static int batched(const vsx_map_value *v)
 	return k == VSX_MET_P_DD ? BATCH_DD : 0;
 }
 
+/* a value of the springs' drive, from their vsx_drive_result */
+static int springs_drive(const vsx_map_value *v)
+{
+	vsx_metric k = v->metric;
+	return vsx_metric_table[k].drive && !v->direct && vsx_metric_table[k].stiff;
+}
+
 /* one value at one point but the batch's: the drive's from r (the
  * springs) or wk->dd (the direct drive), the peak from the power module */
 static double value_at(const worker *wk, const vsx_map_value *v, const vsx_power_model *pm,
@@ -297,11 +307,30 @@ static void prepare(worker *wk, const vsx_params *p, size_t combo)
 	wk->current = combo;
 }
 
+/* the drive means of the points waiting, each run of one drive
+ * together */
+static void flush_drive(worker *wk)
+{
+	vsx_map *m = wk->j->m;
+	for (int i0 = 0, i1; i0 < wk->npm; i0 = i1) {
+		for (i1 = i0 + 1; i1 < wk->npm && !memcmp(&wk->dr[i1], &wk->dr[i0], sizeof wk->dr[0]); i1++)
+			;
+		vsx_drive_eval_means_many(wk->w, wk->pm + i0, i1 - i0, &wk->dr[i0], wk->scratch,
+					  wk->r + i0);
+	}
+	for (int v = 0; v < m->nvalues; v++)
+		if (springs_drive(&m->value[v]))
+			for (int i = 0; i < wk->npm; i++)
+				m->val[v][wk->pk + (size_t)i] = vsx_metric_get(m->value[v].metric, NULL, &wk->r[i]);
+}
+
 /* the batch's values of the points waiting into their columns */
 static void flush(worker *wk)
 {
 	vsx_map *m = wk->j->m;
 	double *first = NULL;
+	if (wk->j->drive_many && wk->npm)
+		flush_drive(wk);
 	for (int v = 0; v < m->nvalues && wk->npm; v++) {
 		double *col = m->val[v] + wk->pk;
 		int b = batched(&m->value[v]);
@@ -342,7 +371,9 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_
 		vsx_drive_from_params(p, &dr);
 	void (*eval)(const vsx_power *, const vsx_power_model *, const vsx_drive *, double *,
 		     vsx_drive_result *) = j->peaks ? vsx_drive_eval_model : vsx_drive_eval_means;
-	if (j->need_drive)
+	if (j->drive_many)
+		wk->dr[wk->npm - 1] = dr;
+	else if (j->need_drive)
 		eval(wk->w, pm, &dr, wk->scratch, &r);
 	if (j->need_dd_drive && (fresh || j->dd_per_point)) {
 		vsx_power_model dm;
@@ -352,7 +383,8 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_
 	}
 	for (int i = 0; i < j->nsingle; i++) {
 		int v = j->single[i];
-		m->val[v][k] = value_at(wk, &m->value[v], pm, &r);
+		if (!(j->drive_many && springs_drive(&m->value[v])))
+			m->val[v][k] = value_at(wk, &m->value[v], pm, &r);
 	}
 }
 
@@ -476,6 +508,8 @@ int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, 
 		if (!batched(&values[v]))
 			j.single[j.nsingle++] = v;
 	}
+	/* without peaks the springs' drive waits for the batch too */
+	j.drive_many = j.need_drive && !j.peaks;
 	j.last = -1;
 	j.suffix = 1;
 	for (int i = 0; i < naxes; i++) {

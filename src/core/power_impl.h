@@ -44,5 +44,7 @@ void vsx_power_coefficients(const vsx_power_model *m, double c[4], double d[2]);
 #define POWER_LANES 64
 #define POWER_WIDEST 8 /* doubles in the widest vector */
 uint64_t power_lanes(const vsx_power *w, const double *cd, int n, double *out);
+/* the level of vsx_power_simd in force (VSX_SIMD_BEST resolved) */
+int power_simd_level(void);
 
 #endif

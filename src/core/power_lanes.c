@@ -67,11 +67,15 @@ int vsx_power_simd(int want)
 	return l;
 }
 
-uint64_t power_lanes(const vsx_power *w, const double *cd, int n, double *out)
+int power_simd_level(void)
 {
 	int l = atomic_load_explicit(&level, memory_order_relaxed);
-	if (l == VSX_SIMD_BEST)
-		l = vsx_power_simd(VSX_SIMD_BEST);
+	return l == VSX_SIMD_BEST ? vsx_power_simd(VSX_SIMD_BEST) : l;
+}
+
+uint64_t power_lanes(const vsx_power *w, const double *cd, int n, double *out)
+{
+	int l = power_simd_level();
 	if (l == VSX_SIMD_NONE)
 		return 0;
 #if defined(__x86_64__) && defined(__GNUC__)
