@@ -18,33 +18,11 @@ int vsx_drive_scratch_len(const vsx_power *w)
 	return a > b ? a : b;
 }
 
-/* the signals of the model c, d; half: over the first half period
- * (period_sums' symmetry) */
-static void signals(dsig *s, const vsx_power *w, const dmodel *md, const double c[4],
-		    const double d[2], int half, double *scratch)
-{
-	dsig_init(s, w, c, d, md->var, md->motoring, md->dr->d_fric, md->dr->tau_fric != 0, half,
-		  scratch);
-}
-
 /* q_o(t + T/2) = -q_o(t): so are tau_i, q_i' and tau_a, and every
  * product and peak of the drive repeats over the second half */
 static int half_wave(const vsx_power *w)
 {
 	return w->sym != SYM_FULL;
-}
-
-/* sums over the period for tau = c . TI, v = d . QI */
-static void period_sums(const vsx_power *w, const double c[4], const double d[2],
-			const dmodel *md, int peaks, double *scratch, dsums *r)
-{
-	dsig s;
-	dsweep st;
-	int half = half_wave(w);
-	signals(&s, w, md, c, d, half, scratch);
-	dsweep_begin(&st, &s, md, peaks, half);
-	dsweep_run(&st, &s, md);
-	*r = st.r;
 }
 
 void vsx_drive_from_params(const vsx_params *p, vsx_drive *d)
@@ -99,7 +77,7 @@ static void eval_model(const vsx_power *w, const vsx_power_model *m, const vsx_d
 	dmodel md;
 	dmodel_init(&md, dr);
 	vsx_power_coefficients(m, c, d);
-	period_sums(w, c, d, &md, peaks, scratch, &t);
+	dsweep_point(w, &md, c, d, peaks, half_wave(w), scratch, &t);
 	results(dr, &t, w->T, peaks, r);
 }
 
@@ -220,13 +198,13 @@ int vsx_drive_trajectory(const vsx_params *p, int npts, vsx_drive_point *spring,
 	vsx_drive_from_params(p, &dr);
 	dmodel_init(&md, &dr);
 	vsx_power_coefficients(&m, c, d);
-	signals(&s, w, &md, c, d, 0, scratch);
+	dsig_init(&s, w, c, d, md.var, md.motoring, dr.d_fric, dr.tau_fric != 0, 0, scratch);
 	points(&s, &dr, npts, spring);
 	if (direct) {
 		vsx_power_model dd;
 		vsx_drive_direct(&m, &dd);
 		vsx_power_coefficients(&dd, c, d);
-		signals(&s, w, &md, c, d, 0, scratch);
+		dsig_init(&s, w, c, d, md.var, md.motoring, dr.d_fric, dr.tau_fric != 0, 0, scratch);
 		points(&s, &dr, npts, direct);
 	}
 	free(scratch);

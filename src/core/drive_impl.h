@@ -59,8 +59,16 @@ void dsweep_cut(dsweep *st, const dsig *s, const dmodel *md, const double phi[NB
 		const double tv[2]);
 
 /* the scalar sweep: the roots by dsig_root, the antiderivatives by
- * dsig_phi (drive.c) */
+ * dsig_phi */
 void dsweep_run(dsweep *st, const dsig *s, const dmodel *md);
+/* the sums of the period of tau = c . TI, v = d . QI (half: over the
+ * first half, the sums doubled) in scratch of dsig_scratch_len */
+void dsweep_point(const vsx_power *w, const dmodel *md, const double c[4], const double d[2],
+		  int peaks, int half, double *scratch, dsums *r);
+/* the sweep's largest number of runs */
+#define DSWEEP_MAXRUNS(n) (3 * (n) + 8)
+/* its most breakpoints in one segment */
+#define DSWEEP_GUARD 16
 
 /* drive_lanes.c: the sums of n <= DRIVE_LANES points of one model, the
  * coefficients cd rows of DRIVE_LANES: c[0 .. 3] then d[0 .. 1] of

@@ -1,13 +1,20 @@
 /* The drive's means of several stiffness points at once, as many as a
- * vector holds, one a lane: each lane's sweep takes drive_runs.c's
- * steps, and where they ask for roots and antiderivatives all lanes'
- * are found together on the lanes' series (a lane whose sweep asks for
- * fewer roots, or has ended, computes a copy of another's and drops
- * it). Each lane does drive_sig.c's arithmetic in its order, so the
- * sums are dsweep_run's to the bit at every vector width. */
+ * vector holds, one a lane: drive_runs.c's sweep in every lane at once,
+ * each lane's signs, segment and sums in its own lane, masks where a
+ * lane takes another branch (a lane that has fewer roots to find, or
+ * has ended, computes along and keeps nothing); only the search of the
+ * sign masks for the next segment is a lane at a time. A lane that
+ * meets what the sweep seldom does (DSWEEP_GUARD breakpoints in one
+ * segment, the most runs) is done again by dsweep_point. Each lane does
+ * drive_sig.c's and drive_runs.c's arithmetic in their order, so the
+ * sums are dsweep_point's to the bit at every vector width. */
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 #include "drive_impl.h"
 #include "power_impl.h"
@@ -16,38 +23,77 @@
 #define DL_MAXH 16
 #define DL_MAXP (2 * DL_MAXH)
 
+#ifdef DL_STATS
+#include <x86intrin.h>
+long dl_stat[16];
+static unsigned long long dl_t;
+#define DL_STAT(k) (dl_stat[k]++)
+#define DL_T0() (dl_t = __rdtsc())
+#define DL_T(k) do { unsigned long long t_ = __rdtsc(); dl_stat[k] += (long)(t_ - dl_t); dl_t = t_; } while (0)
+#else
+#define DL_STAT(k) ((void)0)
+#define DL_T0() ((void)0)
+#define DL_T(k) ((void)0)
+#endif
+
+/* the 64-bit words of a mask of samples 0 .. end */
+#define DL_WORDS(end) (((end) + 1 + 63) / 64)
+
 #define LANES_CAT_(a, b) a##b
 #define LANES_CAT(a, b) LANES_CAT_(a, b)
+
+typedef double dvd2_t __attribute__((vector_size(2 * sizeof(double))));
+/* bit l: lane l of y below 0 */
+static inline unsigned neg2(dvd2_t y)
+{
+	return (unsigned)(y[0] < 0) | (unsigned)(y[1] < 0) << 1;
+}
 
 #define LANES_W 2
 #define LANES_FN lanes_base
 #define LANES_ATTR
+#define LANES_NEG(y) neg2(y)
 #include "drive_lanes_body.h"
 #undef LANES_W
 #undef LANES_FN
 #undef LANES_ATTR
+#undef LANES_NEG
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #define LANES_W 4
 #define LANES_FN lanes_avx2
 #define LANES_ATTR __attribute__((target("avx2")))
+#define LANES_NEG(y)                                                                             \
+	(unsigned)_mm256_movemask_pd(_mm256_cmp_pd((__m256d)(y), _mm256_setzero_pd(), _CMP_LT_OQ))
+#define LANES_GATHER(base, idx) (vd) _mm256_i32gather_pd((base), (__m128i)(idx), 8)
+#define LANES_ANY(m) (_mm256_movemask_pd((__m256d)(m)) != 0)
 #include "drive_lanes_body.h"
 #undef LANES_W
 #undef LANES_FN
 #undef LANES_ATTR
+#undef LANES_NEG
+#undef LANES_GATHER
+#undef LANES_ANY
 
 #define LANES_W 8
 #define LANES_FN lanes_avx512
 #define LANES_ATTR __attribute__((target("avx512f")))
+#define LANES_NEG(y) (unsigned)_mm512_cmp_pd_mask((__m512d)(y), _mm512_setzero_pd(), _CMP_LT_OQ)
+#define LANES_GATHER(base, idx) (vd) _mm512_i32gather_pd((__m256i)(idx), (base), 8)
+#define LANES_ANY(m) (_mm512_test_epi64_mask((__m512i)(m), (__m512i)(m)) != 0)
 #include "drive_lanes_body.h"
 #undef LANES_W
 #undef LANES_FN
 #undef LANES_ATTR
+#undef LANES_NEG
+#undef LANES_GATHER
+#undef LANES_ANY
 #endif
 
 int drive_lanes_scratch_len(const vsx_power *w)
 {
-	return DRIVE_LANES * dsig_samples_len(w);
+	/* each lane's samples and masks (LANES_FN's lanes_at) */
+	return DRIVE_LANES * (2 * (w->n + 1) + (NVAR + 1) * DL_WORDS(w->n));
 }
 
 int drive_lanes(const vsx_power *w, const dmodel *md, const double *cd, int n, int half,

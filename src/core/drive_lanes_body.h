@@ -8,6 +8,8 @@
 #define dser L_(dser)
 typedef double vd __attribute__((vector_size(LANES_W * sizeof(double))));
 typedef int64_t vm __attribute__((vector_size(LANES_W * sizeof(int64_t))));
+#define vi L_(dvi)
+typedef int32_t vi __attribute__((vector_size(LANES_W * sizeof(int32_t))));
 
 /* dsig's series of LANES_W points, a lane each */
 typedef struct {
@@ -32,14 +34,18 @@ LANES_ATTR static inline vd L_(vabs)(vd x)
 
 LANES_ATTR static inline int L_(any)(vm m)
 {
+#ifdef LANES_ANY
+	return LANES_ANY(m);
+#else
 	int64_t r = 0;
 	for (int l = 0; l < LANES_W; l++)
 		r |= m[l];
 	return r != 0;
+#endif
 }
 
 /* dsig_init's product_n */
-LANES_ATTR static void L_(product)(int nh, int np, int k0, int sq, const vd *xa, const vd *xb,
+LANES_ATTR static inline __attribute__((always_inline)) void L_(product)(int nh, int np, int k0, int sq, const vd *xa, const vd *xb,
 				   const vd *ya, const vd *yb, vd *pa, vd *pb)
 {
 	for (int m = 0; m < np; m++)
@@ -67,6 +73,27 @@ LANES_ATTR static void L_(product)(int nh, int np, int k0, int sq, const vd *xa,
 			}
 		}
 	}
+}
+
+/* the products X^2 and X v, unrolled for the few harmonics of most
+ * trajectories */
+LANES_ATTR static void L_(products)(dser *x)
+{
+	int k0 = x->k0;
+#define DL_PRODUCT(N, NP)                                                                         \
+	do {                                                                                     \
+		L_(product)(N, NP, k0, 1, x->xa, x->xb, x->xa, x->xb, x->pa[0], x->pb[0]);        \
+		L_(product)(N, NP, k0, 0, x->xa, x->xb, x->va, x->vb, x->pa[1], x->pb[1]);        \
+	} while (0)
+	switch (x->nh) {
+	case 4: DL_PRODUCT(4, 7 + k0); break;
+	case 5: DL_PRODUCT(5, 9 + k0); break;
+	case 6: DL_PRODUCT(6, 11 + k0); break;
+	case 7: DL_PRODUCT(7, 13 + k0); break;
+	case 8: DL_PRODUCT(8, 15 + k0); break;
+	default: DL_PRODUCT(x->nh, x->np);
+	}
+#undef DL_PRODUCT
 }
 
 /* dsig_init's antiderivative */
@@ -122,8 +149,7 @@ LANES_ATTR static void L_(ser_init)(dser *x, const vsx_power *w, const double *c
 		x->xa[j] = x->ta[j] + d_fric * x->va[j];
 		x->xb[j] = x->tb[j] + d_fric * x->vb[j];
 	}
-	L_(product)(x->nh, x->np, x->k0, 1, x->xa, x->xb, x->xa, x->xb, x->pa[0], x->pb[0]);
-	L_(product)(x->nh, x->np, x->k0, 0, x->xa, x->xb, x->va, x->vb, x->pa[1], x->pb[1]);
+	L_(products)(x);
 	for (int k = 0; k < 2; k++)
 		L_(antider)(x, x->pa[k], x->pb[k], x->np, 0, x->step, &x->mean[k], &x->c0[k]);
 	x->mean[BX] = x->mean[BV] = x->c0[BX] = x->c0[BV] = (vd){ 0 };
@@ -137,22 +163,32 @@ LANES_ATTR static void L_(ser_init)(dser *x, const vsx_power *w, const double *c
 	x->c0[B1] = (vd){ 0 };
 }
 
+/* base[idx] of each lane */
+LANES_ATTR static inline vd L_(gather)(const double *base, vi idx)
+{
+#ifdef LANES_GATHER
+	return LANES_GATHER(base, idx);
+#else
+	vd r;
+	for (int l = 0; l < LANES_W; l++)
+		r[l] = base[idx[l]];
+	return r;
+#endif
+}
+
 /* drive_sig.c's angle: cos and sin of 2 pi t / n */
 LANES_ATTR static void L_(angle)(const dser *x, vd t, vd *c, vd *sn)
 {
 	int n = x->n;
-	vd ci, si, di;
-	for (int l = 0; l < LANES_W; l++) {
-		double tl = t[l];
-		if (!(tl >= 0 && tl <= n))
-			t[l] = tl - floor(tl / n) * n;
-		int i = (int)(t[l] + 0.5);
-		if (i > n)
-			i = n;
-		di[l] = i;
-		ci[l] = x->cos_i[i];
-		si[l] = x->sin_i[i];
-	}
+	vm out = ~((vm)(t >= 0) & (vm)(t <= n));
+	if (L_(any)(out))
+		for (int l = 0; l < LANES_W; l++)
+			if (out[l])
+				t[l] -= floor(t[l] / n) * n;
+	vi i = __builtin_convertvector(t + 0.5, vi), big = (vi)(i > n);
+	i = (i & ~big) | (n & big);
+	vd di = __builtin_convertvector(i, vd), ci = L_(gather)(x->cos_i, i);
+	vd si = L_(gather)(x->sin_i, i);
 	vd p = 2 * M_PI * (t - di) / n, p2 = p * p;
 	vd cp = 1 + p2 * (-1.0 / 2 + p2 * (1.0 / 24 + p2 * (-1.0 / 720 + p2 * (1.0 / 40320))));
 	vd sp = p * (1 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 / 362880))));
@@ -198,12 +234,12 @@ LANES_ATTR static vd L_(lin_val)(const dser *x, const vd *fa, const vd *fb, vd g
 	return y;
 }
 
-/* a root problem a lane: f = (fA, fB, fG) on segment ii from lo, where it
- * is ylo, to yhi at 1; cub: the lanes with the samples at ii - 1 and
- * ii + 2 (ym, y2) for drive_sig.c's cubic_root */
+/* a root problem a lane: f = (fA, fB, fG) on segment di from lo, where it
+ * is ylo, to yhi at 1; cub: the lanes with the samples at di - 1 and
+ * di + 2 (ym, y2) for drive_sig.c's cubic_root */
 typedef struct {
 	vd fA, fB, fG, di, lo, ylo, yhi, ym, y2;
-	vm cub;
+	vm cub, act; /* act: the lanes with a problem (the others end at once) */
 } L_(prob);
 
 /* drive_sig.c's dsig_root, each lane to its own end */
@@ -228,8 +264,9 @@ LANES_ATTR static vd L_(root)(const dser *x, const L_(prob) *q)
 	in = (vm)(u > lo) & (vm)(u < 1);
 	u = L_(sel)(in, u, 0.5 * (lo + 1));
 	vd a = lo, b = one, res = u;
-	vm live = ~(vm){ 0 };
+	vm live = q->act;
 	for (int it = 0; it < 100 && L_(any)(live); it++) {
+		DL_STAT(1);
 		vd d[3], y = L_(lin_val)(x, fa, fb, q->fG, q->di + u, d);
 		vm z = live & (vm)(y == 0);
 		res = L_(sel)(z, u, res);
@@ -293,98 +330,410 @@ LANES_ATTR static void L_(phi)(const dser *x, vd t, vd out[NB], vd tv[2])
 	out[B1] = sec;
 }
 
-/* candidate c of lane l's sweep into lane k of q */
-LANES_ATTR static inline void L_(put)(L_(prob) *q, int k, const dsweep *st, const dsig *s, const dmodel *md,
-			   int c)
+/* a lane's samples and sign masks (chg[k]: of variant k, as dsig's);
+ * lane l's are stride doubles after lane 0's */
+typedef struct {
+	double *tau, *v;
+	ptrdiff_t stride;
+	uint64_t *mask[NVAR + 1];
+	const uint64_t *chg[NVAR];
+} L_(lane);
+
+/* drive_runs.c's dsweep of every lane: in segment ii at lo, the
+ * functions of the signs sv, sh, se there y[]; done: the sweep has
+ * reached the end; bad: it met a case the lanes leave to dsweep_run (a
+ * segment's DSWEEP_GUARD breakpoints, the most runs) */
+typedef struct {
+	int end;
+	vi ii;
+	vd di, lo, start, sv, sh, se, y[3], guard, nr, max;
+	vm inseg, done, bad;
+	vd prev[NB];
+	vd ppos, pa, ta2, g2ta2, pe_pos, pe_neg;
+} L_(sweep);
+
+/* dsig_init_samples's samples and masks of each lane, vector over the
+ * samples: tau = c . TI, v = d . QI at 0 .. end; the sign masks of the
+ * distinct functions f[0 .. nf - 1], as drive_sig.c's masks */
+LANES_ATTR static void L_(samples)(const vsx_power *w, const double *cd, int end, const dlin *f,
+				   int nf, L_(lane) * ln)
 {
-	const dlin *f = dsweep_func(st, md, c);
-	int i = st->i;
-	q->fA[k] = f->a;
-	q->fB[k] = f->b;
-	q->fG[k] = f->g;
-	q->di[k] = i;
-	q->lo[k] = st->lo;
-	q->ylo[k] = st->y[st->ck[c]];
-	q->yhi[k] = st->yr[c];
-	int cub = st->lo == 0 && i >= 1 && i + 2 <= s->end;
-	q->cub[k] = -(int64_t)cub;
-	q->ym[k] = cub ? dsig_sample(s, f, i - 1) : 0;
-	q->y2[k] = cub ? dsig_sample(s, f, i + 2) : 0;
+	int n = w->n, m = end < n ? end + 1 : n, ns = end + 1, nw = DL_WORDS(end);
+	const double *x0 = w->x[Q2], *x1 = w->x[T2], *x2 = w->x[T0], *x3 = w->x[Q0];
+	const double *q0 = w->x[Q1], *q1 = w->x[T1];
+	for (int l = 0; l < LANES_W; l++) {
+		double c0 = cd[l], c1 = cd[DRIVE_LANES + l], c2 = cd[2 * DRIVE_LANES + l];
+		double c3 = cd[3 * DRIVE_LANES + l], d0 = cd[4 * DRIVE_LANES + l];
+		double d1 = cd[5 * DRIVE_LANES + l], *tau = ln[l].tau, *v = ln[l].v;
+		int i = 0;
+		for (; i + LANES_W <= m; i += LANES_W) {
+			vd a0, a1, a2, a3, b0, b1;
+			memcpy(&a0, x0 + i, sizeof a0);
+			memcpy(&a1, x1 + i, sizeof a1);
+			memcpy(&a2, x2 + i, sizeof a2);
+			memcpy(&a3, x3 + i, sizeof a3);
+			memcpy(&b0, q0 + i, sizeof b0);
+			memcpy(&b1, q1 + i, sizeof b1);
+			vd t = c0 * a0 + c1 * a1 + c2 * a2 + c3 * a3, u = d0 * b0 + d1 * b1;
+			memcpy(tau + i, &t, sizeof t);
+			memcpy(v + i, &u, sizeof u);
+		}
+		for (; i < m; i++) {
+			tau[i] = c0 * x0[i] + c1 * x1[i] + c2 * x2[i] + c3 * x3[i];
+			v[i] = d0 * q0[i] + d1 * q1[i];
+		}
+		if (end == n) {
+			tau[n] = tau[0];
+			v[n] = v[0];
+		}
+		for (int k = 0; k < nf; k++) {
+			uint64_t *x = ln[l].mask[k];
+			vd A = (vd){ 0 } + f[k].a, B = (vd){ 0 } + f[k].b, G = (vd){ 0 } + f[k].g;
+			for (int wd = 0; wd < nw; wd++) {
+				uint64_t bits = 0;
+				int j = wd * 64, top = j + 64 < ns ? j + 64 : ns;
+				for (; j + LANES_W <= top; j += LANES_W) {
+					vd t, u;
+					memcpy(&t, tau + j, sizeof t);
+					memcpy(&u, v + j, sizeof u);
+					bits |= (uint64_t)LANES_NEG(A * t + B * u + G) << (j & 63);
+				}
+				for (; j < top; j++)
+					bits |= (uint64_t)(f[k].a * tau[j] + f[k].b * v[j] + f[k].g < 0) << (j & 63);
+				x[wd] = bits;
+			}
+			for (int wd = 0; wd < nw; wd++)
+				x[wd] ^= (x[wd] >> 1) | (wd + 1 < nw ? x[wd + 1] << 63 : 0);
+			x[end >> 6] &= ~(~0ULL << (end & 63));
+		}
+	}
+}
+
+/* dsig_next_change of a lane under the signs sv, sh */
+static inline int L_(next_change)(const L_(lane) * ln, double sv, double sh, int from, int end)
+{
+	const uint64_t *a = ln->chg[0], *b = ln->chg[sv > 0 ? 1 : 2];
+	const uint64_t *c = ln->chg[3 + 2 * (sv < 0) + (sh < 0)];
+	int nw = DL_WORDS(end);
+	for (int wd = from >> 6; wd < nw; wd++) {
+		uint64_t x = a[wd] | b[wd] | c[wd];
+		if (wd == from >> 6)
+			x &= ~0ULL << (from & 63);
+		if (x)
+			return wd * 64 + __builtin_ctzll(x);
+	}
+	return end;
+}
+
+/* the coefficients of the sweep's three functions under the signs sv, sh
+ * (drive_runs.c's funcs) */
+LANES_ATTR static void L_(funcs)(const dmodel *md, vd sv, vd sh, vd A[3], vd B[3], vd G[3])
+{
+	const dlin *f = md->var;
+	vm p = (vm)(sv > 0), n = (vm)(sv < 0), h = (vm)(sh < 0);
+	vd z = { 0 };
+	A[0] = z + f[0].a, B[0] = z + f[0].b, G[0] = z + f[0].g;
+	A[1] = L_(sel)(p, z + f[1].a, z + f[2].a);
+	B[1] = L_(sel)(p, z + f[1].b, z + f[2].b);
+	G[1] = L_(sel)(p, z + f[1].g, z + f[2].g);
+	A[2] = L_(sel)(n, L_(sel)(h, z + f[6].a, z + f[5].a), L_(sel)(h, z + f[4].a, z + f[3].a));
+	B[2] = L_(sel)(n, L_(sel)(h, z + f[6].b, z + f[5].b), L_(sel)(h, z + f[4].b, z + f[3].b));
+	G[2] = L_(sel)(n, L_(sel)(h, z + f[6].g, z + f[5].g), L_(sel)(h, z + f[4].g, z + f[3].g));
+}
+
+/* each lane's samples at its ii + off (kept within 0 .. end) */
+LANES_ATTR static void L_(at)(const L_(lane) * ln, vi ii, int off, int end, vd *T, vd *V)
+{
+	vi i = ii + off, lo = (vi)(i < 0), hi = (vi)(i > end), base;
+	i = (i & ~lo & ~hi) | (end & hi);
+	for (int l = 0; l < LANES_W; l++)
+		base[l] = (int32_t)(l * ln->stride);
+	*T = L_(gather)(ln->tau, i + base);
+	*V = L_(gather)(ln->v, i + base);
+}
+
+/* drive_runs.c's run_sums where m, the antiderivatives pb at the end */
+LANES_ATTR static void L_(run_sums)(const dmodel *md, L_(sweep) * q, vm m, const vd pb[NB])
+{
+	const vsx_drive *dr = md->dr;
+	vd B[NB], z = { 0 }, sv = q->sv, sh = q->sh;
+	for (int k = 0; k < NB; k++)
+		B[k] = pb[k] - q->prev[k];
+	vd f0 = dr->tau_fric * sv, g = L_(sel)((vm)(sv * sh < 0), z + md->g[1], z + md->g[0]);
+	vd ta2 = B[BXX] + 2 * f0 * B[BX] + f0 * f0 * B[B1];
+	ta2 = L_(sel)((vm)(ta2 > 0), ta2, z);
+	vd tav = B[BXV] + f0 * B[BV];
+	vd pe = md->cR * g * g * ta2 + g * tav, spe = sh * q->se;
+	q->pa = L_(sel)(m, q->pa + tav, q->pa);
+	q->ta2 = L_(sel)(m, q->ta2 + ta2, q->ta2);
+	q->g2ta2 = L_(sel)(m, q->g2ta2 + g * g * ta2, q->g2ta2);
+	q->ppos = L_(sel)(m & (vm)(sv * sh > 0), q->ppos + tav, q->ppos);
+	vm pos = (vm)(spe > 0);
+	q->pe_pos = L_(sel)(m & pos, q->pe_pos + pe, q->pe_pos);
+	q->pe_neg = L_(sel)(m & ~pos, q->pe_neg + pe, q->pe_neg);
+}
+
+/* drive_runs.c's close_run where m, of the run ending at b */
+LANES_ATTR static void L_(close_run)(const dmodel *md, L_(sweep) * q, vm m, vd b, const vd phi[NB])
+{
+	q->bad |= m & ~(vm)(q->nr < q->max);
+	m &= ~q->bad;
+	L_(run_sums)(md, q, m & (vm)(b > q->start), phi);
+	for (int k = 0; k < NB; k++)
+		q->prev[k] = L_(sel)(m, phi[k], q->prev[k]);
+	q->nr = L_(sel)(m, q->nr + 1, q->nr);
+}
+
+/* drive_runs.c's dsweep_seek in every lane not done: returns the lanes
+ * with candidates, cand[k] where function k is one (its value at ii + 1
+ * in yr[k]); the others are done */
+LANES_ATTR static vm L_(seek)(const dmodel *md, const L_(lane) * ln, L_(sweep) * q, vm cand[3],
+			      vd yr[3])
+{
+	int end = q->end;
+	vm ready = { 0 };
+	vd z = { 0 }, A[3], B[3], G[3];
+	L_(funcs)(md, q->sv, q->sh, A, B, G);
+	for (;;) {
+		vm todo = ~q->done & ~ready;
+		if (!L_(any)(todo))
+			return ready;
+		DL_STAT(2);
+		vm fresh = todo & ~q->inseg;
+		if (L_(any)(fresh)) {
+			for (int l = 0; l < LANES_W; l++)
+				if (fresh[l]) {
+					int i = L_(next_change)(&ln[l], q->sv[l], q->sh[l], q->ii[l] + 1, end);
+					q->ii[l] = i;
+					if (i >= end)
+						q->done[l] = -1;
+				}
+			q->di = __builtin_convertvector(q->ii, vd);
+			todo &= ~q->done;
+			fresh &= ~q->done;
+			q->inseg |= fresh;
+			q->guard = L_(sel)(fresh, z, q->guard);
+			q->lo = L_(sel)(fresh, z, q->lo);
+			vd T, V;
+			L_(at)(ln, q->ii, 0, end, &T, &V);
+			for (int k = 0; k < 3; k++)
+				q->y[k] = L_(sel)(fresh, A[k] * T + B[k] * V + G[k], q->y[k]);
+		}
+		/* a segment's breakpoints past the guard: to the scalar sweep */
+		vm full = todo & (vm)(q->guard == DSWEEP_GUARD);
+		q->bad |= full;
+		q->done |= full;
+		todo &= ~full;
+		q->guard = L_(sel)(todo, q->guard + 1, q->guard);
+		vd Tn, Vn;
+		L_(at)(ln, q->ii, 1, end, &Tn, &Vn);
+		vm has = { 0 };
+		for (int k = 0; k < 3; k++) {
+			vd r = A[k] * Tn + B[k] * Vn + G[k];
+			vm c = todo & ((vm)(q->y[k] < 0) ^ (vm)(r < 0));
+			cand[k] = c | (cand[k] & ~todo);
+			yr[k] = L_(sel)(todo, r, yr[k]);
+			has |= c;
+		}
+		ready |= has;
+		q->inseg &= ~(todo & ~has);
+	}
+}
+
+/* the candidates' roots of each lane in ready, in the order of k (each
+ * pass the next candidate of every lane); the first after lo in cut, its
+ * function in which (-1: none) */
+LANES_ATTR static void L_(roots)(const dser *x, const dmodel *md, const L_(lane) * ln,
+				 const L_(sweep) * q, vm ready, const vm cand[3], const vd yr[3],
+				 vd *cut, vd *which)
+{
+	vd A[3], B[3], G[3], z = { 0 };
+	int end = q->end, kl[LANES_W][3], nc[LANES_W], maxc = 0;
+	L_(funcs)(md, q->sv, q->sh, A, B, G);
+	for (int l = 0; l < LANES_W; l++) {
+		nc[l] = 0;
+		for (int k = 0; k < 3 && ready[l]; k++)
+			if (cand[k][l])
+				kl[l][nc[l]++] = k;
+		maxc = nc[l] > maxc ? nc[l] : maxc;
+	}
+	*cut = z + 2;
+	*which = z - 1;
+	vd ym_t, ym_v, y2_t, y2_v;
+	L_(at)(ln, q->ii, -1, end, &ym_t, &ym_v);
+	L_(at)(ln, q->ii, 2, end, &y2_t, &y2_v);
+	for (int c = 0; c < maxc; c++) {
+		vm k0 = { 0 }, k1 = { 0 };
+		L_(prob) p;
+		for (int l = 0; l < LANES_W; l++) {
+			int own = nc[l] > c, k = own ? kl[l][c] : 0;
+			p.act[l] = own ? -1 : 0;
+			k0[l] = k == 0 ? -1 : 0;
+			k1[l] = k == 1 ? -1 : 0;
+		}
+		p.fA = L_(sel)(k0, A[0], L_(sel)(k1, A[1], A[2]));
+		p.fB = L_(sel)(k0, B[0], L_(sel)(k1, B[1], B[2]));
+		p.fG = L_(sel)(k0, G[0], L_(sel)(k1, G[1], G[2]));
+		p.ylo = L_(sel)(k0, q->y[0], L_(sel)(k1, q->y[1], q->y[2]));
+		p.yhi = L_(sel)(k0, yr[0], L_(sel)(k1, yr[1], yr[2]));
+		vd kc = L_(sel)(k0, z, L_(sel)(k1, z + 1, z + 2));
+		p.di = q->di;
+		p.lo = q->lo;
+		p.ym = p.fA * ym_t + p.fB * ym_v + p.fG;
+		p.y2 = p.fA * y2_t + p.fB * y2_v + p.fG;
+		p.cub = (vm)(q->lo == 0) & (vm)(q->di >= 1) & (vm)(q->di + 2 <= end);
+		DL_STAT(3);
+		vd u = L_(root)(x, &p);
+		vm up = p.act & (vm)(u > q->lo) & (vm)(u < *cut);
+		*cut = L_(sel)(up, u, *cut);
+		*which = L_(sel)(up, kc, *which);
+	}
+}
+
+/* drive_runs.c's dsweep_cut where m: the run ends at di + cut, where the
+ * antiderivatives are phi and tau, v are tv; which crossed */
+LANES_ATTR static void L_(cut)(const dmodel *md, L_(sweep) * q, vm m, vd cut, vd which,
+			       const vd phi[NB], const vd tv[2])
+{
+	vd b = q->di + cut, z = { 0 }, tiny = z + 1e-300, A[3], B[3], G[3], y[3];
+	L_(close_run)(md, q, m, b, phi);
+	q->start = L_(sel)(m, b, q->start);
+	vm w0 = m & (vm)(which == 0), w1 = m & (vm)(which == 1), w2 = m & (vm)(which == 2);
+	q->sv = L_(sel)(w0, -q->sv, q->sv);
+	q->sh = L_(sel)(w1, -q->sh, q->sh);
+	q->se = L_(sel)(w2, -q->se, q->se);
+	L_(funcs)(md, q->sv, q->sh, A, B, G);
+	for (int k = 0; k < 3; k++)
+		y[k] = A[k] * tv[0] + B[k] * tv[1] + G[k];
+	vd a0 = L_(vabs)(y[0]), a1 = L_(vabs)(y[1]);
+	y[0] = L_(sel)(~w0, q->sv * L_(sel)((vm)(a0 > tiny), a0, tiny), y[0]);
+	y[1] = L_(sel)(w2, q->sh * L_(sel)((vm)(a1 > tiny), a1, tiny), y[1]);
+	y[0] = L_(sel)(w0, q->sv * 1e-300, y[0]);
+	y[1] = L_(sel)(w1, q->sh * 1e-300, y[1]);
+	y[2] = L_(sel)(w2, q->se * 1e-300, y[2]);
+	vm fx = m & ~w1 & ((vm)(y[1] < 0) ^ (vm)(q->sh < 0)) & (vm)(y[1] != 0);
+	if (L_(any)(fx)) {
+		q->sh = L_(sel)(fx, -q->sh, q->sh);
+		L_(funcs)(md, q->sv, q->sh, A, B, G);
+		y[2] = L_(sel)(fx, A[2] * tv[0] + B[2] * tv[1] + G[2], y[2]);
+	}
+	q->se = L_(sel)(m & ~w2, L_(sel)((vm)(y[2] < 0), z - 1, z + 1), q->se);
+	for (int k = 0; k < 3; k++)
+		q->y[k] = L_(sel)(m, y[k], q->y[k]);
+	q->lo = L_(sel)(m, cut, q->lo);
+}
+
+/* the lanes' data in scratch: LANES_W of samples and masks */
+static inline void L_(lanes_at)(L_(lane) * ln, double *scratch, int end, int nf, const int *map)
+{
+	int nw = DL_WORDS(end);
+	ptrdiff_t stride = 2 * (end + 1) + (nf + 1) * nw;
+	for (int l = 0; l < LANES_W; l++) {
+		double *p = scratch + l * stride;
+		ln[l].stride = stride;
+		ln[l].tau = p, p += end + 1;
+		ln[l].v = p, p += end + 1;
+		for (int k = 0; k <= nf; k++)
+			ln[l].mask[k] = (uint64_t *)p, p += nw;
+		memset(ln[l].mask[nf], 0, sizeof(uint64_t) * (size_t)nw);
+		for (int k = 0; k < NVAR; k++)
+			ln[l].chg[k] = ln[l].mask[map[k] < 0 ? nf : map[k]];
+	}
 }
 
 LANES_ATTR static void LANES_FN(const vsx_power *w, const dmodel *md, const double *cd, int n,
 				int half, double *scratch, dsums *out)
 {
-	int slen = dsig_samples_len(w), lin = md->dr->tau_fric != 0;
+	int end = half ? w->n / 2 : w->n, nf = 0, map[NVAR];
+	/* the distinct functions whose masks the variants share (masks') */
+	dlin f[NVAR];
+	for (int k = 0; k < NVAR; k++) {
+		const dlin *v = &md->var[k];
+		int j = 0;
+		while (j < nf && !(f[j].a == v->a && f[j].b == v->b && f[j].g == v->g))
+			j++;
+		if (md->motoring >> k & 1) {
+			map[k] = -1;
+			continue;
+		}
+		if (j == nf)
+			f[nf++] = *v;
+		map[k] = j;
+	}
 	for (int g = 0; g < n; g += LANES_W) {
+		L_(lane) ln[LANES_W];
+		L_(sweep) q;
 		dser x;
-		dsig ls[LANES_W];
-		dsweep st[LANES_W];
-		for (int l = 0; l < LANES_W; l++) {
-			double c[4], d[2];
-			for (int k = 0; k < 4; k++)
-				c[k] = cd[k * DRIVE_LANES + g + l];
-			for (int k = 0; k < 2; k++)
-				d[k] = cd[(4 + k) * DRIVE_LANES + g + l];
-			dsig_init_samples(&ls[l], w, c, d, md->var, md->motoring, lin, half,
-					  scratch + l * slen);
-			dsweep_begin(&st[l], &ls[l], md, 0, half);
-		}
-		L_(ser_init)(&x, w, cd + g, md->dr->d_fric, lin, half);
-		/* what dsig_phi_end reads of the series */
-		for (int l = 0; l < LANES_W; l++)
-			for (int k = 0; k < NB; k++) {
-				ls[l].mean[k] = x.mean[k][l];
-				ls[l].c0[k] = x.c0[k][l];
-			}
-		unsigned live = (1u << LANES_W) - 1;
+		vd z = { 0 }, A[3], B[3], G[3], T, V;
+		DL_T0();
+		L_(lanes_at)(ln, scratch, end, nf, map);
+		L_(samples)(w, cd + g, end, f, nf, ln);
+		DL_T(5);
+		L_(ser_init)(&x, w, cd + g, md->dr->d_fric, md->dr->tau_fric != 0, half);
+		DL_T(6);
+		DL_STAT(0);
+		memset(&q, 0, sizeof q);
+		q.end = end;
+		q.max = z + DSWEEP_MAXRUNS(w->n);
+		q.ii = (vi){ 0 } - 1;
+		/* dsweep_begin's signs */
+		L_(at)(ln, q.ii, 1, end, &T, &V); /* sample 0 */
+		q.sv = L_(sel)((vm)(V < 0), z - 1, z + 1);
+		L_(funcs)(md, q.sv, q.sv, A, B, G);
+		q.sh = L_(sel)((vm)(A[1] * T + B[1] * V + G[1] < 0), z - 1, z + 1);
+		L_(funcs)(md, q.sv, q.sh, A, B, G);
+		q.se = L_(sel)((vm)(A[2] * T + B[2] * V + G[2] < 0), z - 1, z + 1);
 		for (;;) {
-			int nc[LANES_W], maxc = 0, ref = -1;
-			for (int l = 0; l < LANES_W; l++) {
-				nc[l] = live >> l & 1 ? dsweep_seek(&st[l], &ls[l], md) : 0;
-				if (!nc[l])
-					live &= ~(1u << l);
-				else if (nc[l] > maxc)
-					maxc = nc[l], ref = l;
-			}
-			if (!live)
+			vm cand[3] = { { 0 } }, ready;
+			vd yr[3] = { { 0 } }, cut, which, phi[NB], tv[2];
+			ready = L_(seek)(md, ln, &q, cand, yr);
+			DL_T(7);
+			if (!L_(any)(ready))
 				break;
-			double u[LANES_W][3];
-			for (int c = 0; c < maxc; c++) {
-				L_(prob) q;
-				for (int l = 0; l < LANES_W; l++) {
-					int k = nc[l] > c ? l : ref; /* the others: a copy of ref's */
-					L_(put)(&q, l, &st[k], &ls[k], md, c);
-				}
-				vd r = L_(root)(&x, &q);
-				for (int l = 0; l < LANES_W; l++)
-					u[l][c] = r[l];
-			}
-			unsigned cut = 0;
-			vd t = { 0 };
-			for (int l = 0; l < LANES_W; l++)
-				if (nc[l] && dsweep_choose(&st[l], u[l])) {
-					t[l] = st[l].i + st[l].cut;
-					cut |= 1u << l;
-				}
-			if (!cut)
+			L_(roots)(&x, md, ln, &q, ready, cand, yr, &cut, &which);
+			DL_T(8);
+			vm cm = ready & (vm)(which >= 0);
+			q.inseg &= ~(ready & ~cm);
+			if (!L_(any)(cm))
 				continue;
-			vd phi[NB], tv[2];
-			L_(phi)(&x, t, phi, tv);
-			for (int l = 0; l < LANES_W; l++)
-				if (cut >> l & 1) {
-					double p[NB], v2[2] = { tv[0][l], tv[1][l] };
-					for (int k = 0; k < NB; k++)
-						p[k] = phi[k][l];
-					dsweep_cut(&st[l], &ls[l], md, p, v2);
-				}
+			DL_STAT(4);
+			L_(phi)(&x, L_(sel)(cm, q.di + cut, z), phi, tv);
+			DL_T(9);
+			L_(cut)(md, &q, cm, cut, which, phi, tv);
+			DL_T(10);
 		}
-		for (int l = 0; l < LANES_W && g + l < n; l++)
-			out[g + l] = st[l].r;
+		/* the last run, to the end (dsig_phi_end) */
+		vd pe[NB], sec = z + end * x.h;
+		double odd = x.k0 ? 2 : 0;
+		for (int k = 0; k < B1; k++)
+			pe[k] = x.mean[k] * sec + (k >= BX ? odd * x.c0[k] : z);
+		pe[B1] = sec;
+		L_(close_run)(md, &q, ~q.bad, z + end, pe);
+		if (half) {
+			q.ppos *= 2, q.pa *= 2, q.ta2 *= 2, q.g2ta2 *= 2;
+			q.pe_pos *= 2, q.pe_neg *= 2;
+		}
+		DL_T(11);
+		for (int l = 0; l < LANES_W && g + l < n; l++) {
+			dsums *r = &out[g + l];
+			if (q.bad[l]) {
+				double c[4], d[2];
+				for (int k = 0; k < 4; k++)
+					c[k] = cd[k * DRIVE_LANES + g + l];
+				for (int k = 0; k < 2; k++)
+					d[k] = cd[(4 + k) * DRIVE_LANES + g + l];
+				dsweep_point(w, md, c, d, 0, half, scratch, r);
+				continue;
+			}
+			memset(r, 0, sizeof *r);
+			r->ppos = q.ppos[l], r->pa = q.pa[l], r->ta2 = q.ta2[l], r->g2ta2 = q.g2ta2[l];
+			r->pe_pos = q.pe_pos[l], r->pe_neg = q.pe_neg[l];
+		}
 	}
 }
 
 #undef vd
 #undef vm
+#undef vi
 #undef dser
 #undef L_

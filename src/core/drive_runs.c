@@ -159,15 +159,14 @@ static void close_run(dsweep *st, const dsig *s, const dmodel *md, double b, con
 	st->nr++;
 }
 
-/* runs: at most three breakpoints a segment (the sweep's guard allows
- * more, the rest are dropped) */
-#define MAXRUNS(n) (3 * (n) + 8)
 
 void dsweep_begin(dsweep *st, const dsig *s, const dmodel *md, int peaks, int half)
 {
 	memset(st, 0, sizeof *st);
 	st->i = -1;
-	st->max = MAXRUNS(s->n);
+	/* runs: at most three breakpoints a segment (the sweep's guard
+	 * allows more, the rest are dropped) */
+	st->max = DSWEEP_MAXRUNS(s->n);
 	st->peaks = peaks;
 	st->half = half;
 	st->sv = s->v[0] < 0 ? -1 : 1;
@@ -181,8 +180,8 @@ void dsweep_begin(dsweep *st, const dsig *s, const dmodel *md, int peaks, int ha
  * (the sign masks), where its root on the series ends the run, the
  * signs flip (a change of q_i' or tau_a also changes what tau_a and f_e
  * are) and the search goes on from the root. A segment is left when no
- * function of the signs changes sign over the rest of it, or after 16
- * breakpoints. */
+ * function of the signs changes sign over the rest of it, or after
+ * DSWEEP_GUARD breakpoints. */
 int dsweep_seek(dsweep *st, const dsig *s, const dmodel *md)
 {
 	if (st->done)
@@ -199,7 +198,7 @@ int dsweep_seek(dsweep *st, const dsig *s, const dmodel *md)
 			for (int k = 0; k < 3; k++)
 				st->y[k] = dsig_sample(s, &md->var[st->var[k]], i);
 		}
-		if (st->guard == 16) {
+		if (st->guard == DSWEEP_GUARD) {
 			st->inseg = 0;
 			continue;
 		}
@@ -293,4 +292,16 @@ void dsweep_run(dsweep *st, const dsig *s, const dmodel *md)
 		dsig_phi(s, st->i + st->cut, phi, tv);
 		dsweep_cut(st, s, md, phi, tv);
 	}
+}
+
+void dsweep_point(const vsx_power *w, const dmodel *md, const double c[4], const double d[2],
+		  int peaks, int half, double *scratch, dsums *r)
+{
+	dsig s;
+	dsweep st;
+	dsig_init(&s, w, c, d, md->var, md->motoring, md->dr->d_fric, md->dr->tau_fric != 0, half,
+		  scratch);
+	dsweep_begin(&st, &s, md, peaks, half);
+	dsweep_run(&st, &s, md);
+	*r = st.r;
 }
