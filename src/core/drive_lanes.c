@@ -88,6 +88,7 @@ static inline unsigned neg2(dvd2_t y)
 #undef LANES_NEG
 #undef LANES_GATHER
 #undef LANES_ANY
+
 #endif
 
 int drive_lanes_scratch_len(const vsx_power *w)

@@ -13,8 +13,8 @@ typedef int32_t vi __attribute__((vector_size(LANES_W * sizeof(int32_t))));
 
 /* dsig's series of LANES_W points, a lane each */
 typedef struct {
-	int n, nh, np, k0, step, lin;
-	double h;
+	int n, nh, np, k0, step, lin, pow2; /* pow2: n a power of two */
+	double h, inv_n;
 	const double *cos_i, *sin_i;
 	vd ta[DL_MAXH], tb[DL_MAXH], va[DL_MAXH], vb[DL_MAXH];
 	vd xa[DL_MAXH], xb[DL_MAXH], ua[DL_MAXH], ub[DL_MAXH];
@@ -125,6 +125,8 @@ LANES_ATTR static void L_(ser_init)(dser *x, const vsx_power *w, const double *c
 {
 	int n = w->n, hn = n / 2;
 	x->n = n;
+	x->pow2 = (n & (n - 1)) == 0;
+	x->inv_n = 1.0 / n;
 	x->h = w->T / n;
 	x->cos_i = w->cos_i;
 	x->sin_i = w->sin_i;
@@ -141,6 +143,9 @@ LANES_ATTR static void L_(ser_init)(dser *x, const vsx_power *w, const double *c
 		memcpy(&d[k], cd + (4 + k) * DRIVE_LANES, sizeof d[k]);
 	const double *t0 = w->ser[Q2], *t1 = w->ser[T2], *t2 = w->ser[T0], *t3 = w->ser[Q0];
 	const double *q0 = w->ser[Q1], *q1 = w->ser[T1];
+	/* (drive_lanes takes nh >= 1: what the compiler cannot see) */
+	x->ta[0] = x->tb[0] = x->va[0] = x->vb[0] = x->xa[0] = x->xb[0] = (vd){ 0 };
+	x->pa[0][0] = x->pb[0][0] = x->pa[1][0] = x->pb[1][0] = (vd){ 0 };
 	for (int j = 0, k = x->k0; j < x->nh; j++, k += x->step) {
 		x->ta[j] = c[0] * t0[k] + c[1] * t1[k] + c[2] * t2[k] + c[3] * t3[k];
 		x->tb[j] = c[0] * t0[hn + k] + c[1] * t1[hn + k] + c[2] * t2[hn + k] + c[3] * t3[hn + k];
@@ -189,7 +194,10 @@ LANES_ATTR static void L_(angle)(const dser *x, vd t, vd *c, vd *sn)
 	i = (i & ~big) | (n & big);
 	vd di = __builtin_convertvector(i, vd), ci = L_(gather)(x->cos_i, i);
 	vd si = L_(gather)(x->sin_i, i);
-	vd p = 2 * M_PI * (t - di) / n, p2 = p * p;
+	/* (x / n as x times 1 / n where n is a power of two: the same bits) */
+	vd p = 2 * M_PI * (t - di), p2;
+	p = x->pow2 ? p * x->inv_n : p / n;
+	p2 = p * p;
 	vd cp = 1 + p2 * (-1.0 / 2 + p2 * (1.0 / 24 + p2 * (-1.0 / 720 + p2 * (1.0 / 40320))));
 	vd sp = p * (1 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 / 362880))));
 	*c = ci * cp - si * sp;
@@ -253,8 +261,9 @@ LANES_ATTR static vd L_(root)(const dser *x, const L_(prob) *q)
 	vd lo = q->lo, ylo = q->ylo;
 	/* cubic_root's, from the secant's: -1 where it gives none */
 	vd y0 = ylo, y1 = q->yhi, ym = q->ym, y2 = q->y2;
-	vd a1 = -ym / 3 - y0 / 2 + y1 - y2 / 6, a2 = (ym + y1) / 2 - y0;
-	vd a3 = (y2 - ym) / 6 + (y0 - y1) / 2, u = y0 / (y0 - y1);
+	/* (x / 2 as x * 0.5: the same bits) */
+	vd a1 = -ym / 3 - y0 * 0.5 + y1 - y2 / 6, a2 = (ym + y1) * 0.5 - y0;
+	vd a3 = (y2 - ym) / 6 + (y0 - y1) * 0.5, u = y0 / (y0 - y1);
 	vd p = y0 + u * (a1 + u * (a2 + u * a3)), dp = a1 + u * (2 * a2 + 3 * u * a3);
 	u -= p / dp;
 	vm cok = q->cub & (vm)(lo == 0) & ~(vm)(dp == 0) & (vm)(u > 0) & (vm)(u < 1);
@@ -540,37 +549,32 @@ LANES_ATTR static vm L_(seek)(const dmodel *md, const L_(lane) * ln, L_(sweep) *
 	}
 }
 
-/* the candidates' roots of each lane in ready, in the order of k (each
- * pass the next candidate of every lane); the first after lo in cut, its
- * function in which (-1: none) */
+/* the candidates' roots of each lane in ready, in the order of k (pass c
+ * the c-th candidate of every lane: of the functions 0, 1, 2 where
+ * cand[0], cand[1], cand[2], the first; then of 1, 2 the first after
+ * it; then 2); the first root after lo in cut, its function in which
+ * (-1: none) */
 LANES_ATTR static void L_(roots)(const dser *x, const dmodel *md, const L_(lane) * ln,
 				 const L_(sweep) * q, vm ready, const vm cand[3], const vd yr[3],
 				 vd *cut, vd *which)
 {
 	vd A[3], B[3], G[3], z = { 0 };
-	int end = q->end, kl[LANES_W][3], nc[LANES_W], maxc = 0;
+	int end = q->end;
+	vm c0 = cand[0] & ready, c1 = cand[1] & ready, c2 = cand[2] & ready, none = { 0 };
+	/* pass c: has, the lanes with a c-th candidate; is0, is1: it is
+	 * function 0, 1 (else 2) */
+	vm has[3] = { c0 | c1 | c2, (c0 & c1) | ((c0 ^ c1) & c2), c0 & c1 & c2 };
+	vm is0[3] = { c0, none, none }, is1[3] = { ~c0 & c1, c0 & c1, none };
 	L_(funcs)(md, q->sv, q->sh, A, B, G);
-	for (int l = 0; l < LANES_W; l++) {
-		nc[l] = 0;
-		for (int k = 0; k < 3 && ready[l]; k++)
-			if (cand[k][l])
-				kl[l][nc[l]++] = k;
-		maxc = nc[l] > maxc ? nc[l] : maxc;
-	}
 	*cut = z + 2;
 	*which = z - 1;
 	vd ym_t, ym_v, y2_t, y2_v;
 	L_(at)(ln, q->ii, -1, end, &ym_t, &ym_v);
 	L_(at)(ln, q->ii, 2, end, &y2_t, &y2_v);
-	for (int c = 0; c < maxc; c++) {
-		vm k0 = { 0 }, k1 = { 0 };
+	for (int c = 0; c < 3 && L_(any)(has[c]); c++) {
+		vm k0 = is0[c], k1 = is1[c];
 		L_(prob) p;
-		for (int l = 0; l < LANES_W; l++) {
-			int own = nc[l] > c, k = own ? kl[l][c] : 0;
-			p.act[l] = own ? -1 : 0;
-			k0[l] = k == 0 ? -1 : 0;
-			k1[l] = k == 1 ? -1 : 0;
-		}
+		p.act = has[c];
 		p.fA = L_(sel)(k0, A[0], L_(sel)(k1, A[1], A[2]));
 		p.fB = L_(sel)(k0, B[0], L_(sel)(k1, B[1], B[2]));
 		p.fG = L_(sel)(k0, G[0], L_(sel)(k1, G[1], G[2]));
