@@ -76,7 +76,7 @@ void dsweep_point(const vsx_power *w, const dmodel *md, const double c[4], const
  * vsx_power_simd), the same bits as dsweep_run on dsig_init's signals;
  * 0 when it did, -1 when the lanes do not take this trajectory (none
  * set, or too many harmonics) */
-#define DRIVE_LANES 8
+#define DRIVE_LANES 16
 int drive_lanes(const vsx_power *w, const dmodel *md, const double *cd, int n, int half,
 		double *scratch, dsums *out);
 int drive_lanes_scratch_len(const vsx_power *w);

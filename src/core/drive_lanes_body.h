@@ -645,10 +645,86 @@ static inline void L_(lanes_at)(L_(lane) * ln, double *scratch, int end, int nf,
 	}
 }
 
+/* a group of LANES_W points: their samples, series and sweep */
+typedef struct {
+	L_(lane) ln[LANES_W];
+	L_(sweep) q;
+	dser x;
+	int live;
+} L_(grp);
+
+/* the group of the points cd (rows of DRIVE_LANES), its lanes' data in
+ * scratch; dsweep_begin's signs */
+LANES_ATTR static void L_(begin)(L_(grp) * gr, const vsx_power *w, const dmodel *md, const double *cd,
+				 int half, const dlin *f, int nf, const int *map, double *scratch)
+{
+	int end = half ? w->n / 2 : w->n;
+	L_(lane) *ln = gr->ln;
+	L_(sweep) *q = &gr->q;
+	vd z = { 0 }, A[3], B[3], G[3], T, V;
+	L_(lanes_at)(ln, scratch, end, nf, map);
+	L_(samples)(w, cd, end, f, nf, ln);
+	L_(ser_init)(&gr->x, w, cd, md->dr->d_fric, md->dr->tau_fric != 0, half);
+	DL_STAT(0);
+	memset(q, 0, sizeof *q);
+	q->end = end;
+	q->max = z + DSWEEP_MAXRUNS(w->n);
+	q->ii = (vi){ 0 } - 1;
+	L_(at)(ln, q->ii, 1, end, &T, &V); /* sample 0 */
+	q->sv = L_(sel)((vm)(V < 0), z - 1, z + 1);
+	L_(funcs)(md, q->sv, q->sv, A, B, G);
+	q->sh = L_(sel)((vm)(A[1] * T + B[1] * V + G[1] < 0), z - 1, z + 1);
+	L_(funcs)(md, q->sv, q->sh, A, B, G);
+	q->se = L_(sel)((vm)(A[2] * T + B[2] * V + G[2] < 0), z - 1, z + 1);
+	gr->live = 1;
+}
+
+/* one step of the group's sweeps: the next breakpoint of each lane not
+ * done; 0 when all are */
+LANES_ATTR static inline __attribute__((always_inline)) void L_(step)(L_(grp) * gr, const dmodel *md)
+{
+	L_(sweep) *q = &gr->q;
+	vm cand[3] = { { 0 } }, ready;
+	vd yr[3] = { { 0 } }, cut, which, phi[NB], tv[2], z = { 0 };
+	ready = L_(seek)(md, gr->ln, q, cand, yr);
+	if (!L_(any)(ready)) {
+		gr->live = 0;
+		return;
+	}
+	L_(roots)(&gr->x, md, gr->ln, q, ready, cand, yr, &cut, &which);
+	vm cm = ready & (vm)(which >= 0);
+	q->inseg &= ~(ready & ~cm);
+	if (!L_(any)(cm))
+		return;
+	DL_STAT(4);
+	L_(phi)(&gr->x, L_(sel)(cm, q->di + cut, z), phi, tv);
+	L_(cut)(md, q, cm, cut, which, phi, tv);
+}
+
+/* the last run of every lane, to the end (dsig_phi_end), and the sums */
+LANES_ATTR static void L_(finish)(L_(grp) * gr, const dmodel *md, int half)
+{
+	L_(sweep) *q = &gr->q;
+	const dser *x = &gr->x;
+	int end = q->end;
+	vd pe[NB], z = { 0 }, sec = z + end * x->h;
+	double odd = x->k0 ? 2 : 0;
+	for (int k = 0; k < B1; k++)
+		pe[k] = x->mean[k] * sec + (k >= BX ? odd * x->c0[k] : z);
+	pe[B1] = sec;
+	L_(close_run)(md, q, ~q->bad, z + end, pe);
+	if (half) {
+		q->ppos *= 2, q->pa *= 2, q->ta2 *= 2, q->g2ta2 *= 2;
+		q->pe_pos *= 2, q->pe_neg *= 2;
+	}
+}
+
+/* two groups at a time: the steps of one wait on chains of dependent
+ * operations that the other's fill */
 LANES_ATTR static void LANES_FN(const vsx_power *w, const dmodel *md, const double *cd, int n,
 				int half, double *scratch, dsums *out)
 {
-	int end = half ? w->n / 2 : w->n, nf = 0, map[NVAR];
+	int nf = 0, map[NVAR];
 	/* the distinct functions whose masks the variants share (masks') */
 	dlin f[NVAR];
 	for (int k = 0; k < NVAR; k++) {
@@ -664,74 +740,41 @@ LANES_ATTR static void LANES_FN(const vsx_power *w, const dmodel *md, const doub
 			f[nf++] = *v;
 		map[k] = j;
 	}
-	for (int g = 0; g < n; g += LANES_W) {
-		L_(lane) ln[LANES_W];
-		L_(sweep) q;
-		dser x;
-		vd z = { 0 }, A[3], B[3], G[3], T, V;
-		DL_T0();
-		L_(lanes_at)(ln, scratch, end, nf, map);
-		L_(samples)(w, cd + g, end, f, nf, ln);
-		DL_T(5);
-		L_(ser_init)(&x, w, cd + g, md->dr->d_fric, md->dr->tau_fric != 0, half);
-		DL_T(6);
-		DL_STAT(0);
-		memset(&q, 0, sizeof q);
-		q.end = end;
-		q.max = z + DSWEEP_MAXRUNS(w->n);
-		q.ii = (vi){ 0 } - 1;
-		/* dsweep_begin's signs */
-		L_(at)(ln, q.ii, 1, end, &T, &V); /* sample 0 */
-		q.sv = L_(sel)((vm)(V < 0), z - 1, z + 1);
-		L_(funcs)(md, q.sv, q.sv, A, B, G);
-		q.sh = L_(sel)((vm)(A[1] * T + B[1] * V + G[1] < 0), z - 1, z + 1);
-		L_(funcs)(md, q.sv, q.sh, A, B, G);
-		q.se = L_(sel)((vm)(A[2] * T + B[2] * V + G[2] < 0), z - 1, z + 1);
-		for (;;) {
-			vm cand[3] = { { 0 } }, ready;
-			vd yr[3] = { { 0 } }, cut, which, phi[NB], tv[2];
-			ready = L_(seek)(md, ln, &q, cand, yr);
-			DL_T(7);
-			if (!L_(any)(ready))
-				break;
-			L_(roots)(&x, md, ln, &q, ready, cand, yr, &cut, &which);
-			DL_T(8);
-			vm cm = ready & (vm)(which >= 0);
-			q.inseg &= ~(ready & ~cm);
-			if (!L_(any)(cm))
-				continue;
-			DL_STAT(4);
-			L_(phi)(&x, L_(sel)(cm, q.di + cut, z), phi, tv);
-			DL_T(9);
-			L_(cut)(md, &q, cm, cut, which, phi, tv);
-			DL_T(10);
-		}
-		/* the last run, to the end (dsig_phi_end) */
-		vd pe[NB], sec = z + end * x.h;
-		double odd = x.k0 ? 2 : 0;
-		for (int k = 0; k < B1; k++)
-			pe[k] = x.mean[k] * sec + (k >= BX ? odd * x.c0[k] : z);
-		pe[B1] = sec;
-		L_(close_run)(md, &q, ~q.bad, z + end, pe);
-		if (half) {
-			q.ppos *= 2, q.pa *= 2, q.ta2 *= 2, q.g2ta2 *= 2;
-			q.pe_pos *= 2, q.pe_neg *= 2;
-		}
-		DL_T(11);
-		for (int l = 0; l < LANES_W && g + l < n; l++) {
+	int end = half ? w->n / 2 : w->n;
+	ptrdiff_t glen = LANES_W * (2 * (end + 1) + (nf + 1) * DL_WORDS(end));
+	for (int g = 0; g < n; g += 2 * LANES_W) {
+		L_(grp) gr[2];
+		int ng = g + LANES_W < n ? 2 : 1;
+		for (int h = 0; h < ng; h++)
+			L_(begin)(&gr[h], w, md, cd + g + h * LANES_W, half, f, nf, map, scratch + h * glen);
+		if (ng == 2)
+			while (gr[0].live | gr[1].live) {
+				if (gr[0].live)
+					L_(step)(&gr[0], md);
+				if (gr[1].live)
+					L_(step)(&gr[1], md);
+			}
+		else
+			while (gr[0].live)
+				L_(step)(&gr[0], md);
+		for (int h = 0; h < ng; h++)
+			L_(finish)(&gr[h], md, half);
+		for (int l = 0; l < ng * LANES_W && g + l < n; l++) {
+			const L_(sweep) *q = &gr[l / LANES_W].q;
+			int k = l % LANES_W;
 			dsums *r = &out[g + l];
-			if (q.bad[l]) {
+			if (q->bad[k]) {
 				double c[4], d[2];
-				for (int k = 0; k < 4; k++)
-					c[k] = cd[k * DRIVE_LANES + g + l];
-				for (int k = 0; k < 2; k++)
-					d[k] = cd[(4 + k) * DRIVE_LANES + g + l];
+				for (int j = 0; j < 4; j++)
+					c[j] = cd[j * DRIVE_LANES + g + l];
+				for (int j = 0; j < 2; j++)
+					d[j] = cd[(4 + j) * DRIVE_LANES + g + l];
 				dsweep_point(w, md, c, d, 0, half, scratch, r);
 				continue;
 			}
 			memset(r, 0, sizeof *r);
-			r->ppos = q.ppos[l], r->pa = q.pa[l], r->ta2 = q.ta2[l], r->g2ta2 = q.g2ta2[l];
-			r->pe_pos = q.pe_pos[l], r->pe_neg = q.pe_neg[l];
+			r->ppos = q->ppos[k], r->pa = q->pa[k], r->ta2 = q->ta2[k];
+			r->g2ta2 = q->g2ta2[k], r->pe_pos = q->pe_pos[k], r->pe_neg = q->pe_neg[k];
 		}
 	}
 }
