@@ -44,8 +44,8 @@ static double elec(const vsx_drive *dr, const dsums *r, double T)
 	return (r->pe_pos + dr->regen * r->pe_neg) / T;
 }
 
-static void results(const vsx_drive *dr, const dsums *t, double T, int peaks,
-		    vsx_drive_result *r)
+void drive_results(const vsx_drive *dr, const dsums *t, double T, int peaks,
+		   vsx_drive_result *r)
 {
 	double kn = dr->k_t * dr->n;
 	r->p_pos = t->ppos / T;
@@ -78,7 +78,7 @@ static void eval_model(const vsx_power *w, const vsx_power_model *m, const vsx_d
 	dmodel_init(&md, dr);
 	vsx_power_coefficients(m, c, d);
 	dsweep_point(w, &md, c, d, peaks, half_wave(w), scratch, &t);
-	results(dr, &t, w->T, peaks, r);
+	drive_results(dr, &t, w->T, peaks, r);
 }
 
 void vsx_drive_eval_model(const vsx_power *w, const vsx_power_model *m, const vsx_drive *dr,
@@ -101,7 +101,6 @@ void vsx_drive_eval_means_many(const vsx_power *w, const vsx_power_model *m, int
 	for (int i0 = 0; i0 < count; i0 += DRIVE_LANES) {
 		int n = count - i0 < DRIVE_LANES ? count - i0 : DRIVE_LANES;
 		double cd[6 * DRIVE_LANES];
-		dsums t[DRIVE_LANES];
 		for (int l = 0; l < DRIVE_LANES; l++) {
 			double c[4], d[2];
 			vsx_power_coefficients(&m[i0 + (l < n ? l : n - 1)], c, d);
@@ -110,13 +109,9 @@ void vsx_drive_eval_means_many(const vsx_power *w, const vsx_power_model *m, int
 			for (int k = 0; k < 2; k++)
 				cd[(4 + k) * DRIVE_LANES + l] = d[k];
 		}
-		if (drive_lanes(w, &md, cd, n, half_wave(w), scratch, t)) {
+		if (drive_lanes(w, &md, cd, n, half_wave(w), scratch, r + i0))
 			for (int l = 0; l < n; l++)
 				eval_model(w, &m[i0 + l], dr, 0, scratch, &r[i0 + l]);
-			continue;
-		}
-		for (int l = 0; l < n; l++)
-			results(dr, &t[l], w->T, 0, &r[i0 + l]);
 	}
 }
 

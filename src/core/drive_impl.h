@@ -70,15 +70,19 @@ void dsweep_point(const vsx_power *w, const dmodel *md, const double c[4], const
 /* its most breakpoints in one segment */
 #define DSWEEP_GUARD 16
 
-/* drive_lanes.c: the sums of n <= DRIVE_LANES points of one model, the
- * coefficients cd rows of DRIVE_LANES: c[0 .. 3] then d[0 .. 1] of
- * vsx_power_coefficients, as many a time as a vector holds (the level of
- * vsx_power_simd), the same bits as dsweep_run on dsig_init's signals;
- * 0 when it did, -1 when the lanes do not take this trajectory (none
- * set, or too many harmonics) */
+/* drive.c: the results of the sums t over the period T */
+void drive_results(const vsx_drive *dr, const dsums *t, double T, int peaks,
+		   vsx_drive_result *r);
+
+/* drive_lanes.c: the means (drive_results without peaks) of n <=
+ * DRIVE_LANES points of one model, the coefficients cd rows of
+ * DRIVE_LANES: c[0 .. 3] then d[0 .. 1] of vsx_power_coefficients, as
+ * many a time as a vector holds (the level of vsx_power_simd), the same
+ * bits as dsweep_point's; 0 when it did, -1 when the lanes do not take
+ * this trajectory (none set, or too many harmonics) */
 #define DRIVE_LANES 16
 int drive_lanes(const vsx_power *w, const dmodel *md, const double *cd, int n, int half,
-		double *scratch, dsums *out);
+		double *scratch, vsx_drive_result *out);
 int drive_lanes_scratch_len(const vsx_power *w);
 
 #endif

@@ -49,15 +49,23 @@ static inline unsigned neg2(dvd2_t y)
 	return (unsigned)(y[0] < 0) | (unsigned)(y[1] < 0) << 1;
 }
 
+/* sqrt of each lane */
+static inline dvd2_t sqrt2(dvd2_t x)
+{
+	return (dvd2_t){ sqrt(x[0]), sqrt(x[1]) };
+}
+
 #define LANES_W 2
 #define LANES_FN lanes_base
 #define LANES_ATTR
 #define LANES_NEG(y) neg2(y)
+#define LANES_SQRT(x) sqrt2(x)
 #include "drive_lanes_body.h"
 #undef LANES_W
 #undef LANES_FN
 #undef LANES_ATTR
 #undef LANES_NEG
+#undef LANES_SQRT
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #define LANES_W 4
@@ -67,11 +75,13 @@ static inline unsigned neg2(dvd2_t y)
 	(unsigned)_mm256_movemask_pd(_mm256_cmp_pd((__m256d)(y), _mm256_setzero_pd(), _CMP_LT_OQ))
 #define LANES_GATHER(base, idx) (vd) _mm256_i32gather_pd((base), (__m128i)(idx), 8)
 #define LANES_ANY(m) (_mm256_movemask_pd((__m256d)(m)) != 0)
+#define LANES_SQRT(x) (vd) _mm256_sqrt_pd((__m256d)(x))
 #include "drive_lanes_body.h"
 #undef LANES_W
 #undef LANES_FN
 #undef LANES_ATTR
 #undef LANES_NEG
+#undef LANES_SQRT
 #undef LANES_GATHER
 #undef LANES_ANY
 
@@ -81,11 +91,13 @@ static inline unsigned neg2(dvd2_t y)
 #define LANES_NEG(y) (unsigned)_mm512_cmp_pd_mask((__m512d)(y), _mm512_setzero_pd(), _CMP_LT_OQ)
 #define LANES_GATHER(base, idx) (vd) _mm512_i32gather_pd((__m256i)(idx), (base), 8)
 #define LANES_ANY(m) (_mm512_test_epi64_mask((__m512i)(m), (__m512i)(m)) != 0)
+#define LANES_SQRT(x) (vd) _mm512_sqrt_pd((__m512d)(x))
 #include "drive_lanes_body.h"
 #undef LANES_W
 #undef LANES_FN
 #undef LANES_ATTR
 #undef LANES_NEG
+#undef LANES_SQRT
 #undef LANES_GATHER
 #undef LANES_ANY
 
@@ -98,7 +110,7 @@ int drive_lanes_scratch_len(const vsx_power *w)
 }
 
 int drive_lanes(const vsx_power *w, const dmodel *md, const double *cd, int n, int half,
-		double *scratch, dsums *out)
+		double *scratch, vsx_drive_result *out)
 {
 	int level = power_simd_level(), nh = half ? w->nband / 2 : w->nband;
 	/* dsig_init's products of series (not of samples) */

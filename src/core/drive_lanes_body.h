@@ -719,10 +719,47 @@ LANES_ATTR static void L_(finish)(L_(grp) * gr, const dmodel *md, int half)
 	}
 }
 
+/* drive.c's drive_results without peaks of the group's first n lanes
+ * into out; a lane the sweep left (bad) by dsweep_point, once the lanes'
+ * samples are used */
+LANES_ATTR static void L_(results)(const L_(grp) * gr, const vsx_power *w, const dmodel *md,
+				   const double *cd, int n, int half, double *scratch,
+				   vsx_drive_result *out)
+{
+	const L_(sweep) *q = &gr->q;
+	const vsx_drive *dr = md->dr;
+	double T = w->T, kn = dr->k_t * dr->n;
+	vd p_pos = q->ppos / T, p_elec = (q->pe_pos + dr->regen * q->pe_neg) / T;
+	vd p_joule = dr->R * q->g2ta2 / (kn * kn) / T, tau_rms = LANES_SQRT(q->ta2 / T);
+	vd i_rms = LANES_SQRT(q->g2ta2 / T) / kn;
+	for (int l = 0; l < LANES_W && l < n; l++) {
+		vsx_drive_result *r = &out[l];
+		if (q->bad[l]) {
+			double c[4], d[2];
+			dsums t;
+			for (int j = 0; j < 4; j++)
+				c[j] = cd[j * DRIVE_LANES + l];
+			for (int j = 0; j < 2; j++)
+				d[j] = cd[(4 + j) * DRIVE_LANES + l];
+			dsweep_point(w, md, c, d, 0, half, scratch, &t);
+			drive_results(dr, &t, T, 0, r);
+			continue;
+		}
+		r->p_pos = p_pos[l];
+		r->p_elec = p_elec[l];
+		r->p_joule = p_joule[l];
+		r->tau_rms = tau_rms[l];
+		r->i_rms = i_rms[l];
+		r->ok = NAN;
+		r->tau_peak = r->qd_peak = r->i_peak = r->u_peak = r->tau_m_peak = r->w_m_peak = NAN;
+		r->p_dd_elec = NAN;
+	}
+}
+
 /* two groups at a time: the steps of one wait on chains of dependent
  * operations that the other's fill */
 LANES_ATTR static void LANES_FN(const vsx_power *w, const dmodel *md, const double *cd, int n,
-				int half, double *scratch, dsums *out)
+				int half, double *scratch, vsx_drive_result *out)
 {
 	int nf = 0, map[NVAR];
 	/* the distinct functions whose masks the variants share (masks') */
@@ -759,23 +796,9 @@ LANES_ATTR static void LANES_FN(const vsx_power *w, const dmodel *md, const doub
 				L_(step)(&gr[0], md);
 		for (int h = 0; h < ng; h++)
 			L_(finish)(&gr[h], md, half);
-		for (int l = 0; l < ng * LANES_W && g + l < n; l++) {
-			const L_(sweep) *q = &gr[l / LANES_W].q;
-			int k = l % LANES_W;
-			dsums *r = &out[g + l];
-			if (q->bad[k]) {
-				double c[4], d[2];
-				for (int j = 0; j < 4; j++)
-					c[j] = cd[j * DRIVE_LANES + g + l];
-				for (int j = 0; j < 2; j++)
-					d[j] = cd[(4 + j) * DRIVE_LANES + g + l];
-				dsweep_point(w, md, c, d, 0, half, scratch, r);
-				continue;
-			}
-			memset(r, 0, sizeof *r);
-			r->ppos = q->ppos[k], r->pa = q->pa[k], r->ta2 = q->ta2[k];
-			r->g2ta2 = q->g2ta2[k], r->pe_pos = q->pe_pos[k], r->pe_neg = q->pe_neg[k];
-		}
+		for (int h = 0; h < ng; h++)
+			L_(results)(&gr[h], w, md, cd + g + h * LANES_W, n - g - h * LANES_W, half,
+				    scratch, out + g + h * LANES_W);
 	}
 }
 
