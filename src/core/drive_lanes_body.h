@@ -357,6 +357,8 @@ typedef struct {
 	vi ii;
 	vd di, lo, start, sv, sh, se, y[3], guard, nr, max;
 	vm inseg, done, bad;
+	vd fA[3], fB[3], fG[3]; /* the functions of the signs sv, sh */
+	vd sT[4], sV[4];        /* the samples at ii - 1 .. ii + 2 */
 	vd prev[NB];
 	vd ppos, pa, ta2, g2ta2, pe_pos, pe_neg;
 } L_(sweep);
@@ -501,8 +503,8 @@ LANES_ATTR static vm L_(seek)(const dmodel *md, const L_(lane) * ln, L_(sweep) *
 {
 	int end = q->end;
 	vm ready = { 0 };
-	vd z = { 0 }, A[3], B[3], G[3];
-	L_(funcs)(md, q->sv, q->sh, A, B, G);
+	vd z = { 0 }, *A = q->fA, *B = q->fB, *G = q->fG;
+	(void)md;
 	for (;;) {
 		vm todo = ~q->done & ~ready;
 		if (!L_(any)(todo))
@@ -523,10 +525,14 @@ LANES_ATTR static vm L_(seek)(const dmodel *md, const L_(lane) * ln, L_(sweep) *
 			q->inseg |= fresh;
 			q->guard = L_(sel)(fresh, z, q->guard);
 			q->lo = L_(sel)(fresh, z, q->lo);
-			vd T, V;
-			L_(at)(ln, q->ii, 0, end, &T, &V);
+			for (int o = 0; o < 4; o++) {
+				vd T, V;
+				L_(at)(ln, q->ii, o - 1, end, &T, &V);
+				q->sT[o] = L_(sel)(fresh, T, q->sT[o]);
+				q->sV[o] = L_(sel)(fresh, V, q->sV[o]);
+			}
 			for (int k = 0; k < 3; k++)
-				q->y[k] = L_(sel)(fresh, A[k] * T + B[k] * V + G[k], q->y[k]);
+				q->y[k] = L_(sel)(fresh, A[k] * q->sT[1] + B[k] * q->sV[1] + G[k], q->y[k]);
 		}
 		/* a segment's breakpoints past the guard: to the scalar sweep */
 		vm full = todo & (vm)(q->guard == DSWEEP_GUARD);
@@ -534,8 +540,7 @@ LANES_ATTR static vm L_(seek)(const dmodel *md, const L_(lane) * ln, L_(sweep) *
 		q->done |= full;
 		todo &= ~full;
 		q->guard = L_(sel)(todo, q->guard + 1, q->guard);
-		vd Tn, Vn;
-		L_(at)(ln, q->ii, 1, end, &Tn, &Vn);
+		vd Tn = q->sT[2], Vn = q->sV[2];
 		vm has = { 0 };
 		for (int k = 0; k < 3; k++) {
 			vd r = A[k] * Tn + B[k] * Vn + G[k];
@@ -565,12 +570,12 @@ LANES_ATTR static void L_(roots)(const dser *x, const dmodel *md, const L_(lane)
 	 * function 0, 1 (else 2) */
 	vm has[3] = { c0 | c1 | c2, (c0 & c1) | ((c0 ^ c1) & c2), c0 & c1 & c2 };
 	vm is0[3] = { c0, none, none }, is1[3] = { ~c0 & c1, c0 & c1, none };
-	L_(funcs)(md, q->sv, q->sh, A, B, G);
+	for (int k = 0; k < 3; k++)
+		A[k] = q->fA[k], B[k] = q->fB[k], G[k] = q->fG[k];
+	(void)md, (void)ln;
 	*cut = z + 2;
 	*which = z - 1;
-	vd ym_t, ym_v, y2_t, y2_v;
-	L_(at)(ln, q->ii, -1, end, &ym_t, &ym_v);
-	L_(at)(ln, q->ii, 2, end, &y2_t, &y2_v);
+	vd ym_t = q->sT[0], ym_v = q->sV[0], y2_t = q->sT[3], y2_v = q->sV[3];
 	for (int c = 0; c < 3 && L_(any)(has[c]); c++) {
 		vm k0 = is0[c], k1 = is1[c];
 		L_(prob) p;
@@ -622,8 +627,10 @@ LANES_ATTR static void L_(cut)(const dmodel *md, L_(sweep) * q, vm m, vd cut, vd
 		y[2] = L_(sel)(fx, A[2] * tv[0] + B[2] * tv[1] + G[2], y[2]);
 	}
 	q->se = L_(sel)(m & ~w2, L_(sel)((vm)(y[2] < 0), z - 1, z + 1), q->se);
-	for (int k = 0; k < 3; k++)
+	for (int k = 0; k < 3; k++) {
 		q->y[k] = L_(sel)(m, y[k], q->y[k]);
+		q->fA[k] = A[k], q->fB[k] = B[k], q->fG[k] = G[k];
+	}
 	q->lo = L_(sel)(m, cut, q->lo);
 }
 
@@ -674,8 +681,8 @@ LANES_ATTR static void L_(begin)(L_(grp) * gr, const vsx_power *w, const dmodel 
 	q->sv = L_(sel)((vm)(V < 0), z - 1, z + 1);
 	L_(funcs)(md, q->sv, q->sv, A, B, G);
 	q->sh = L_(sel)((vm)(A[1] * T + B[1] * V + G[1] < 0), z - 1, z + 1);
-	L_(funcs)(md, q->sv, q->sh, A, B, G);
-	q->se = L_(sel)((vm)(A[2] * T + B[2] * V + G[2] < 0), z - 1, z + 1);
+	L_(funcs)(md, q->sv, q->sh, q->fA, q->fB, q->fG);
+	q->se = L_(sel)((vm)(q->fA[2] * T + q->fB[2] * V + q->fG[2] < 0), z - 1, z + 1);
 	gr->live = 1;
 }
 
