@@ -36,6 +36,10 @@ static unsigned long long dl_t;
 #define DL_T(k) ((void)0)
 #endif
 
+/* the statement after it for each of the two groups h of a step, one
+ * after the other (their chains of operations side by side) */
+#define DL_BOTH _Pragma("GCC unroll 2") for (int h = 0; h < 2; h++)
+
 /* the 64-bit words of a mask of samples 0 .. end */
 #define DL_WORDS(end) (((end) + 1 + 63) / 64)
 

@@ -181,27 +181,33 @@ LANES_ATTR static inline vd L_(gather)(const double *base, vi idx)
 #endif
 }
 
-/* drive_sig.c's angle: cos and sin of 2 pi t / n */
-LANES_ATTR static void L_(angle)(const dser *x, vd t, vd *c, vd *sn)
+/* drive_sig.c's angle: cos and sin of 2 pi t / n, of both groups */
+LANES_ATTR static void L_(angle)(const dser *const x[2], vd t[2], vd c[2], vd sn[2])
 {
-	int n = x->n;
-	vm out = ~((vm)(t >= 0) & (vm)(t <= n));
-	if (L_(any)(out))
-		for (int l = 0; l < LANES_W; l++)
-			if (out[l])
-				t[l] -= floor(t[l] / n) * n;
-	vi i = __builtin_convertvector(t + 0.5, vi), big = (vi)(i > n);
-	i = (i & ~big) | (n & big);
-	vd di = __builtin_convertvector(i, vd), ci = L_(gather)(x->cos_i, i);
-	vd si = L_(gather)(x->sin_i, i);
-	/* (x / n as x times 1 / n where n is a power of two: the same bits) */
-	vd p = 2 * M_PI * (t - di), p2;
-	p = x->pow2 ? p * x->inv_n : p / n;
-	p2 = p * p;
-	vd cp = 1 + p2 * (-1.0 / 2 + p2 * (1.0 / 24 + p2 * (-1.0 / 720 + p2 * (1.0 / 40320))));
-	vd sp = p * (1 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 / 362880))));
-	*c = ci * cp - si * sp;
-	*sn = si * cp + ci * sp;
+	int n = x[0]->n;
+	vd p[2], ci[2], si[2];
+	DL_BOTH {
+		vm out = ~((vm)(t[h] >= 0) & (vm)(t[h] <= n));
+		if (L_(any)(out))
+			for (int l = 0; l < LANES_W; l++)
+				if (out[l])
+					t[h][l] -= floor(t[h][l] / n) * n;
+		vi i = __builtin_convertvector(t[h] + 0.5, vi), big = (vi)(i > n);
+		i = (i & ~big) | (n & big);
+		vd di = __builtin_convertvector(i, vd);
+		ci[h] = L_(gather)(x[h]->cos_i, i);
+		si[h] = L_(gather)(x[h]->sin_i, i);
+		/* (x / n as x times 1 / n where n is a power of two: the same bits) */
+		p[h] = 2 * M_PI * (t[h] - di);
+		p[h] = x[h]->pow2 ? p[h] * x[h]->inv_n : p[h] / n;
+	}
+	DL_BOTH {
+		vd p2 = p[h] * p[h];
+		vd cp = 1 + p2 * (-1.0 / 2 + p2 * (1.0 / 24 + p2 * (-1.0 / 720 + p2 * (1.0 / 40320))));
+		vd sp = p[h] * (1 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 / 362880))));
+		c[h] = ci[h] * cp - si[h] * sp;
+		sn[h] = si[h] * cp + ci[h] * sp;
+	}
 }
 
 /* drive_sig.c's start_step */
@@ -218,28 +224,36 @@ LANES_ATTR static void L_(start_step)(const dser *x, vd c1, vd s1, vd *ck, vd *s
 	*sk = x->k0 ? s1 : (vd){ 0 };
 }
 
-/* drive_sig.c's lin_val */
-LANES_ATTR static vd L_(lin_val)(const dser *x, const vd *fa, const vd *fb, vd g, vd t, vd d[3])
+/* drive_sig.c's lin_val, of both groups */
+LANES_ATTR static void L_(lin_val)(const dser *const x[2], vd fa[2][DL_MAXH], vd fb[2][DL_MAXH],
+				   const vd g[2], vd t[2], vd y[2], vd d[2][3])
 {
-	vd c1, s1, ck, sk, cr, sr, y = g, d1 = { 0 }, d2 = { 0 }, d3 = { 0 };
-	L_(angle)(x, t, &c1, &s1);
-	L_(start_step)(x, c1, s1, &ck, &sk, &cr, &sr);
-	double k = x->k0, step = x->step;
-	for (int j = 0; j < x->nh; j++, k += step) {
-		vd yc = fa[j] * ck + fb[j] * sk, ys = k * (fb[j] * ck - fa[j] * sk);
-		y += yc;
-		d1 += ys;
-		d2 -= k * k * yc;
-		d3 -= k * k * ys;
-		vd cn = ck * cr - sk * sr;
-		sk = sk * cr + ck * sr;
-		ck = cn;
+	vd c1[2], s1[2], ck[2], sk[2], cr[2], sr[2], d1[2], d2[2], d3[2];
+	L_(angle)(x, t, c1, s1);
+	DL_BOTH {
+		L_(start_step)(x[h], c1[h], s1[h], &ck[h], &sk[h], &cr[h], &sr[h]);
+		y[h] = g[h];
+		d1[h] = d2[h] = d3[h] = (vd){ 0 };
 	}
-	double dth = 2 * M_PI / x->n;
-	d[0] = dth * d1;
-	d[1] = dth * dth * d2;
-	d[2] = dth * dth * dth * d3;
-	return y;
+	double k = x[0]->k0, step = x[0]->step;
+	for (int j = 0; j < x[0]->nh; j++, k += step)
+		DL_BOTH {
+			vd yc = fa[h][j] * ck[h] + fb[h][j] * sk[h];
+			vd ys = k * (fb[h][j] * ck[h] - fa[h][j] * sk[h]);
+			y[h] += yc;
+			d1[h] += ys;
+			d2[h] -= k * k * yc;
+			d3[h] -= k * k * ys;
+			vd cn = ck[h] * cr[h] - sk[h] * sr[h];
+			sk[h] = sk[h] * cr[h] + ck[h] * sr[h];
+			ck[h] = cn;
+		}
+	double dth = 2 * M_PI / x[0]->n;
+	DL_BOTH {
+		d[h][0] = dth * d1[h];
+		d[h][1] = dth * dth * d2[h];
+		d[h][2] = dth * dth * dth * d3[h];
+	}
 }
 
 /* a root problem a lane: f = (fA, fB, fG) on segment di from lo, where it
@@ -250,93 +264,117 @@ typedef struct {
 	vm cub, act; /* act: the lanes with a problem (the others end at once) */
 } L_(prob);
 
-/* drive_sig.c's dsig_root, each lane to its own end */
-LANES_ATTR static vd L_(root)(const dser *x, const L_(prob) *q)
+/* drive_sig.c's dsig_root, each lane to its own end, of both groups */
+LANES_ATTR static void L_(root)(const dser *const x[2], const L_(prob) q[2], vd res[2])
 {
-	vd fa[DL_MAXH], fb[DL_MAXH], one = (vd){ 0 } + 1, zero = { 0 };
-	for (int j = 0; j < x->nh; j++) {
-		fa[j] = q->fA * x->ta[j] + q->fB * x->va[j];
-		fb[j] = q->fA * x->tb[j] + q->fB * x->vb[j];
+	vd fa[2][DL_MAXH], fb[2][DL_MAXH], one = (vd){ 0 } + 1, zero = { 0 };
+	vd u[2], a[2], b[2], fg[2], t[2], y[2], d[2][3];
+	vm live[2];
+	DL_BOTH {
+		for (int j = 0; j < x[h]->nh; j++) {
+			fa[h][j] = q[h].fA * x[h]->ta[j] + q[h].fB * x[h]->va[j];
+			fb[h][j] = q[h].fA * x[h]->tb[j] + q[h].fB * x[h]->vb[j];
+		}
+		vd lo = q[h].lo, ylo = q[h].ylo;
+		/* cubic_root's, from the secant's: -1 where it gives none */
+		vd y0 = ylo, y1 = q[h].yhi, ym = q[h].ym, y2 = q[h].y2;
+		/* (x / 2 as x * 0.5: the same bits) */
+		vd a1 = -ym / 3 - y0 * 0.5 + y1 - y2 / 6, a2 = (ym + y1) * 0.5 - y0;
+		vd a3 = (y2 - ym) / 6 + (y0 - y1) * 0.5, v = y0 / (y0 - y1);
+		vd p = y0 + v * (a1 + v * (a2 + v * a3)), dp = a1 + v * (2 * a2 + 3 * v * a3);
+		v -= p / dp;
+		vm cok = q[h].cub & (vm)(lo == 0) & ~(vm)(dp == 0) & (vm)(v > 0) & (vm)(v < 1);
+		v = L_(sel)(cok, v, zero - 1);
+		vm in = (vm)(v > lo) & (vm)(v < 1);
+		v = L_(sel)(in, v, lo + (1 - lo) * ylo / (ylo - q[h].yhi));
+		in = (vm)(v > lo) & (vm)(v < 1);
+		u[h] = L_(sel)(in, v, 0.5 * (lo + 1));
+		a[h] = lo, b[h] = one, res[h] = u[h];
+		live[h] = q[h].act;
+		fg[h] = q[h].fG;
 	}
-	vd lo = q->lo, ylo = q->ylo;
-	/* cubic_root's, from the secant's: -1 where it gives none */
-	vd y0 = ylo, y1 = q->yhi, ym = q->ym, y2 = q->y2;
-	/* (x / 2 as x * 0.5: the same bits) */
-	vd a1 = -ym / 3 - y0 * 0.5 + y1 - y2 / 6, a2 = (ym + y1) * 0.5 - y0;
-	vd a3 = (y2 - ym) / 6 + (y0 - y1) * 0.5, u = y0 / (y0 - y1);
-	vd p = y0 + u * (a1 + u * (a2 + u * a3)), dp = a1 + u * (2 * a2 + 3 * u * a3);
-	u -= p / dp;
-	vm cok = q->cub & (vm)(lo == 0) & ~(vm)(dp == 0) & (vm)(u > 0) & (vm)(u < 1);
-	u = L_(sel)(cok, u, zero - 1);
-	vm in = (vm)(u > lo) & (vm)(u < 1);
-	u = L_(sel)(in, u, lo + (1 - lo) * ylo / (ylo - q->yhi));
-	in = (vm)(u > lo) & (vm)(u < 1);
-	u = L_(sel)(in, u, 0.5 * (lo + 1));
-	vd a = lo, b = one, res = u;
-	vm live = q->act;
-	for (int it = 0; it < 100 && L_(any)(live); it++) {
+	for (int it = 0; it < 100 && L_(any)(live[0] | live[1]); it++) {
 		DL_STAT(1);
-		vd d[3], y = L_(lin_val)(x, fa, fb, q->fG, q->di + u, d);
-		vm z = live & (vm)(y == 0);
-		res = L_(sel)(z, u, res);
-		live &= ~z;
-		vm side = ~((vm)(y < 0) ^ (vm)(ylo < 0));
-		a = L_(sel)(side, u, a);
-		b = L_(sel)(side, b, u);
-		vd den = 2 * d[0] * d[0] - y * d[1], mid = 0.5 * (a + b);
-		vd un = L_(sel)((vm)(den != 0), u - 2 * y * d[0] / den, mid);
-		un = L_(sel)((vm)(un > a) & (vm)(un < b), un, mid);
-		vd step = L_(vabs)(un - u), s3 = step * step * step;
-		vm done = (vm)(step <= 1e-14) |
-			  ((vm)(step <= 1e-3) & (vm)(s3 * (L_(vabs)(d[2] * d[0]) / 6 + d[1] * d[1] / 4) <=
-						     1e-14 * d[0] * d[0]));
-		done &= live;
-		res = L_(sel)(done, un, res);
-		live &= ~done;
-		/* the lanes done stay where they ended (a valid angle) */
-		u = L_(sel)(live, un, u);
+		DL_BOTH t[h] = q[h].di + u[h];
+		L_(lin_val)(x, fa, fb, fg, t, y, d);
+		DL_BOTH {
+			vm z = live[h] & (vm)(y[h] == 0);
+			res[h] = L_(sel)(z, u[h], res[h]);
+			live[h] &= ~z;
+			vm side = ~((vm)(y[h] < 0) ^ (vm)(q[h].ylo < 0));
+			a[h] = L_(sel)(side, u[h], a[h]);
+			b[h] = L_(sel)(side, b[h], u[h]);
+			vd d0 = d[h][0], d1 = d[h][1], d2 = d[h][2];
+			vd den = 2 * d0 * d0 - y[h] * d1, mid = 0.5 * (a[h] + b[h]);
+			vd un = L_(sel)((vm)(den != 0), u[h] - 2 * y[h] * d0 / den, mid);
+			un = L_(sel)((vm)(un > a[h]) & (vm)(un < b[h]), un, mid);
+			vd step = L_(vabs)(un - u[h]), s3 = step * step * step;
+			vm done = (vm)(step <= 1e-14) |
+				  ((vm)(step <= 1e-3) &
+				   (vm)(s3 * (L_(vabs)(d2 * d0) / 6 + d1 * d1 / 4) <= 1e-14 * d0 * d0));
+			done &= live[h];
+			res[h] = L_(sel)(done, un, res[h]);
+			live[h] &= ~done;
+			/* the lanes done stay where they ended (a valid angle) */
+			u[h] = L_(sel)(live[h], un, u[h]);
+		}
 	}
-	return L_(sel)(live, u, res);
+	DL_BOTH res[h] = L_(sel)(live[h], u[h], res[h]);
 }
 
-/* drive_sig.c's dsig_phi */
-LANES_ATTR static void L_(phi)(const dser *x, vd t, vd out[NB], vd tv[2])
+/* drive_sig.c's dsig_phi, of both groups */
+LANES_ATTR static void L_(phi)(const dser *const x[2], vd t[2], vd out[2][NB], vd tv[2][2])
 {
-	vd c1, s1, ck, sk, cr, sr;
-	L_(angle)(x, t, &c1, &s1);
-	L_(start_step)(x, c1, s1, &ck, &sk, &cr, &sr);
-	const vd *a0 = x->pa[0], *b0 = x->pb[0], *a1 = x->pa[1], *b1 = x->pb[1];
-	vd xx = { 0 }, xv = { 0 }, pc = cr, ps = sr;
-	for (int j = 1; j < x->np; j++) {
-		xx += a0[j] * ps - b0[j] * pc;
-		xv += a1[j] * ps - b1[j] * pc;
-		vd cn = pc * cr - ps * sr;
-		ps = ps * cr + pc * sr;
-		pc = cn;
+	vd c1[2], s1[2], ck[2], sk[2], cr[2], sr[2], xx[2], xv[2], pc[2], ps[2];
+	vd xs[2], us[2], tau[2], v[2];
+	L_(angle)(x, t, c1, s1);
+	DL_BOTH {
+		L_(start_step)(x[h], c1[h], s1[h], &ck[h], &sk[h], &cr[h], &sr[h]);
+		xx[h] = xv[h] = (vd){ 0 };
+		pc[h] = cr[h];
+		ps[h] = sr[h];
 	}
-	int j0 = x->k0 ? 0 : 1;
-	vd xs = { 0 }, us = { 0 }, tau = j0 ? x->ta[0] : (vd){ 0 }, v = j0 ? x->va[0] : (vd){ 0 };
-	ck = c1;
-	sk = s1;
-	for (int j = j0; j < x->nh; j++) {
-		if (x->lin) {
-			xs += x->xa[j] * sk - x->xb[j] * ck;
-			us += x->ua[j] * sk - x->ub[j] * ck;
+	for (int j = 1; j < x[0]->np; j++)
+		DL_BOTH {
+			const dser *g = x[h];
+			xx[h] += g->pa[0][j] * ps[h] - g->pb[0][j] * pc[h];
+			xv[h] += g->pa[1][j] * ps[h] - g->pb[1][j] * pc[h];
+			vd cn = pc[h] * cr[h] - ps[h] * sr[h];
+			ps[h] = ps[h] * cr[h] + pc[h] * sr[h];
+			pc[h] = cn;
 		}
-		tau += x->ta[j] * ck + x->tb[j] * sk;
-		v += x->va[j] * ck + x->vb[j] * sk;
-		vd cn = ck * cr - sk * sr;
-		sk = sk * cr + ck * sr;
-		ck = cn;
+	int j0 = x[0]->k0 ? 0 : 1;
+	DL_BOTH {
+		xs[h] = us[h] = (vd){ 0 };
+		tau[h] = j0 ? x[h]->ta[0] : (vd){ 0 };
+		v[h] = j0 ? x[h]->va[0] : (vd){ 0 };
+		ck[h] = c1[h];
+		sk[h] = s1[h];
 	}
-	tv[0] = tau;
-	tv[1] = v;
-	vd sec = t * x->h;
-	out[BXX] = x->mean[BXX] * sec + x->c0[BXX] + xx;
-	out[BXV] = x->mean[BXV] * sec + x->c0[BXV] + xv;
-	out[BX] = x->mean[BX] * sec + x->c0[BX] + xs;
-	out[BV] = x->mean[BV] * sec + x->c0[BV] + us;
-	out[B1] = sec;
+	for (int j = j0; j < x[0]->nh; j++)
+		DL_BOTH {
+			const dser *g = x[h];
+			if (g->lin) {
+				xs[h] += g->xa[j] * sk[h] - g->xb[j] * ck[h];
+				us[h] += g->ua[j] * sk[h] - g->ub[j] * ck[h];
+			}
+			tau[h] += g->ta[j] * ck[h] + g->tb[j] * sk[h];
+			v[h] += g->va[j] * ck[h] + g->vb[j] * sk[h];
+			vd cn = ck[h] * cr[h] - sk[h] * sr[h];
+			sk[h] = sk[h] * cr[h] + ck[h] * sr[h];
+			ck[h] = cn;
+		}
+	DL_BOTH {
+		const dser *g = x[h];
+		tv[h][0] = tau[h];
+		tv[h][1] = v[h];
+		vd sec = t[h] * g->h;
+		out[h][BXX] = g->mean[BXX] * sec + g->c0[BXX] + xx[h];
+		out[h][BXV] = g->mean[BXV] * sec + g->c0[BXV] + xv[h];
+		out[h][BX] = g->mean[BX] * sec + g->c0[BX] + xs[h];
+		out[h][BV] = g->mean[BV] * sec + g->c0[BV] + us[h];
+		out[h][B1] = sec;
+	}
 }
 
 /* a lane's samples and sign masks (chg[k]: of variant k, as dsig's);
@@ -362,6 +400,14 @@ typedef struct {
 	vd prev[NB];
 	vd ppos, pa, ta2, g2ta2, pe_pos, pe_neg;
 } L_(sweep);
+
+/* a group of LANES_W points: their samples, series and sweep */
+typedef struct {
+	L_(lane) ln[LANES_W];
+	L_(sweep) q;
+	dser x;
+	int live;
+} L_(grp);
 
 /* dsig_init_samples's samples and masks of each lane, vector over the
  * samples: tau = c . TI, v = d . QI at 0 .. end; the sign masks of the
@@ -554,48 +600,56 @@ LANES_ATTR static vm L_(seek)(const dmodel *md, const L_(lane) * ln, L_(sweep) *
 	}
 }
 
-/* the candidates' roots of each lane in ready, in the order of k (pass c
- * the c-th candidate of every lane: of the functions 0, 1, 2 where
- * cand[0], cand[1], cand[2], the first; then of 1, 2 the first after
- * it; then 2); the first root after lo in cut, its function in which
- * (-1: none) */
-LANES_ATTR static void L_(roots)(const dser *x, const dmodel *md, const L_(lane) * ln,
-				 const L_(sweep) * q, vm ready, const vm cand[3], const vd yr[3],
-				 vd *cut, vd *which)
+/* the candidates' roots of each lane in ready of both groups, in the
+ * order of k (pass c the c-th candidate of every lane: of the functions
+ * 0, 1, 2 where cand[0], cand[1], cand[2], the first; then of 1, 2 the
+ * first after it; then 2); the first root after lo in cut, its function
+ * in which (-1: none) */
+LANES_ATTR static void L_(roots)(L_(grp) * gr, const vm ready[2], vm cand[2][3], vd yr[2][3],
+				 vd cut[2], vd which[2])
 {
-	vd A[3], B[3], G[3], z = { 0 };
-	int end = q->end;
-	vm c0 = cand[0] & ready, c1 = cand[1] & ready, c2 = cand[2] & ready, none = { 0 };
-	/* pass c: has, the lanes with a c-th candidate; is0, is1: it is
-	 * function 0, 1 (else 2) */
-	vm has[3] = { c0 | c1 | c2, (c0 & c1) | ((c0 ^ c1) & c2), c0 & c1 & c2 };
-	vm is0[3] = { c0, none, none }, is1[3] = { ~c0 & c1, c0 & c1, none };
-	for (int k = 0; k < 3; k++)
-		A[k] = q->fA[k], B[k] = q->fB[k], G[k] = q->fG[k];
-	(void)md, (void)ln;
-	*cut = z + 2;
-	*which = z - 1;
-	vd ym_t = q->sT[0], ym_v = q->sV[0], y2_t = q->sT[3], y2_v = q->sV[3];
-	for (int c = 0; c < 3 && L_(any)(has[c]); c++) {
-		vm k0 = is0[c], k1 = is1[c];
-		L_(prob) p;
-		p.act = has[c];
-		p.fA = L_(sel)(k0, A[0], L_(sel)(k1, A[1], A[2]));
-		p.fB = L_(sel)(k0, B[0], L_(sel)(k1, B[1], B[2]));
-		p.fG = L_(sel)(k0, G[0], L_(sel)(k1, G[1], G[2]));
-		p.ylo = L_(sel)(k0, q->y[0], L_(sel)(k1, q->y[1], q->y[2]));
-		p.yhi = L_(sel)(k0, yr[0], L_(sel)(k1, yr[1], yr[2]));
-		vd kc = L_(sel)(k0, z, L_(sel)(k1, z + 1, z + 2));
-		p.di = q->di;
-		p.lo = q->lo;
-		p.ym = p.fA * ym_t + p.fB * ym_v + p.fG;
-		p.y2 = p.fA * y2_t + p.fB * y2_v + p.fG;
-		p.cub = (vm)(q->lo == 0) & (vm)(q->di >= 1) & (vm)(q->di + 2 <= end);
+	vd z = { 0 };
+	vm has[2][3], is0[2][3], is1[2][3], none = { 0 };
+	const dser *x[2] = { &gr[0].x, &gr[1].x };
+	DL_BOTH {
+		vm c0 = cand[h][0] & ready[h], c1 = cand[h][1] & ready[h], c2 = cand[h][2] & ready[h];
+		/* pass c: has, the lanes with a c-th candidate; is0, is1: it is
+		 * function 0, 1 (else 2) */
+		has[h][0] = c0 | c1 | c2;
+		has[h][1] = (c0 & c1) | ((c0 ^ c1) & c2);
+		has[h][2] = c0 & c1 & c2;
+		is0[h][0] = c0, is0[h][1] = is0[h][2] = none;
+		is1[h][0] = ~c0 & c1, is1[h][1] = c0 & c1, is1[h][2] = none;
+		cut[h] = z + 2;
+		which[h] = z - 1;
+	}
+	for (int c = 0; c < 3 && L_(any)(has[0][c] | has[1][c]); c++) {
+		L_(prob) p[2];
+		vd kc[2], u[2];
+		DL_BOTH {
+			const L_(sweep) *q = &gr[h].q;
+			vm k0 = is0[h][c], k1 = is1[h][c];
+			const vd *A = q->fA, *B = q->fB, *G = q->fG;
+			p[h].act = has[h][c];
+			p[h].fA = L_(sel)(k0, A[0], L_(sel)(k1, A[1], A[2]));
+			p[h].fB = L_(sel)(k0, B[0], L_(sel)(k1, B[1], B[2]));
+			p[h].fG = L_(sel)(k0, G[0], L_(sel)(k1, G[1], G[2]));
+			p[h].ylo = L_(sel)(k0, q->y[0], L_(sel)(k1, q->y[1], q->y[2]));
+			p[h].yhi = L_(sel)(k0, yr[h][0], L_(sel)(k1, yr[h][1], yr[h][2]));
+			kc[h] = L_(sel)(k0, z, L_(sel)(k1, z + 1, z + 2));
+			p[h].di = q->di;
+			p[h].lo = q->lo;
+			p[h].ym = p[h].fA * q->sT[0] + p[h].fB * q->sV[0] + p[h].fG;
+			p[h].y2 = p[h].fA * q->sT[3] + p[h].fB * q->sV[3] + p[h].fG;
+			p[h].cub = (vm)(q->lo == 0) & (vm)(q->di >= 1) & (vm)(q->di + 2 <= q->end);
+		}
 		DL_STAT(3);
-		vd u = L_(root)(x, &p);
-		vm up = p.act & (vm)(u > q->lo) & (vm)(u < *cut);
-		*cut = L_(sel)(up, u, *cut);
-		*which = L_(sel)(up, kc, *which);
+		L_(root)(x, p, u);
+		DL_BOTH {
+			vm up = p[h].act & (vm)(u[h] > gr[h].q.lo) & (vm)(u[h] < cut[h]);
+			cut[h] = L_(sel)(up, u[h], cut[h]);
+			which[h] = L_(sel)(up, kc[h], which[h]);
+		}
 	}
 }
 
@@ -652,14 +706,6 @@ static inline void L_(lanes_at)(L_(lane) * ln, double *scratch, int end, int nf,
 	}
 }
 
-/* a group of LANES_W points: their samples, series and sweep */
-typedef struct {
-	L_(lane) ln[LANES_W];
-	L_(sweep) q;
-	dser x;
-	int live;
-} L_(grp);
-
 /* the group of the points cd (rows of DRIVE_LANES), its lanes' data in
  * scratch; dsweep_begin's signs */
 LANES_ATTR static void L_(begin)(L_(grp) * gr, const vsx_power *w, const dmodel *md, const double *cd,
@@ -686,26 +732,33 @@ LANES_ATTR static void L_(begin)(L_(grp) * gr, const vsx_power *w, const dmodel 
 	gr->live = 1;
 }
 
-/* one step of the group's sweeps: the next breakpoint of each lane not
- * done; 0 when all are */
-LANES_ATTR static inline __attribute__((always_inline)) void L_(step)(L_(grp) * gr, const dmodel *md)
+/* one step of both groups' sweeps: the next breakpoint of each lane
+ * not done (a group whose lanes are all done: live 0) */
+LANES_ATTR static void L_(step)(L_(grp) * gr, const dmodel *md)
 {
-	L_(sweep) *q = &gr->q;
-	vm cand[3] = { { 0 } }, ready;
-	vd yr[3] = { { 0 } }, cut, which, phi[NB], tv[2], z = { 0 };
-	ready = L_(seek)(md, gr->ln, q, cand, yr);
-	if (!L_(any)(ready)) {
-		gr->live = 0;
-		return;
+	vm cand[2][3] = { { { 0 } } }, ready[2], cm[2];
+	vd yr[2][3] = { { { 0 } } }, cut[2], which[2], phi[2][NB], tv[2][2], t[2], z = { 0 };
+	DL_BOTH {
+		ready[h] = (vm){ 0 };
+		if (gr[h].live) {
+			ready[h] = L_(seek)(md, gr[h].ln, &gr[h].q, cand[h], yr[h]);
+			gr[h].live = L_(any)(ready[h]);
+		}
 	}
-	L_(roots)(&gr->x, md, gr->ln, q, ready, cand, yr, &cut, &which);
-	vm cm = ready & (vm)(which >= 0);
-	q->inseg &= ~(ready & ~cm);
-	if (!L_(any)(cm))
+	if (!(gr[0].live | gr[1].live))
+		return;
+	L_(roots)(gr, ready, cand, yr, cut, which);
+	DL_BOTH {
+		cm[h] = ready[h] & (vm)(which[h] >= 0);
+		gr[h].q.inseg &= ~(ready[h] & ~cm[h]);
+		t[h] = L_(sel)(cm[h], gr[h].q.di + cut[h], z);
+	}
+	if (!L_(any)(cm[0] | cm[1]))
 		return;
 	DL_STAT(4);
-	L_(phi)(&gr->x, L_(sel)(cm, q->di + cut, z), phi, tv);
-	L_(cut)(md, q, cm, cut, which, phi, tv);
+	const dser *x[2] = { &gr[0].x, &gr[1].x };
+	L_(phi)(x, t, phi, tv);
+	DL_BOTH if (L_(any)(cm[h])) L_(cut)(md, &gr[h].q, cm[h], cut[h], which[h], phi[h], tv[h]);
 }
 
 /* the last run of every lane, to the end (dsig_phi_end), and the sums */
@@ -787,20 +840,13 @@ LANES_ATTR static void LANES_FN(const vsx_power *w, const dmodel *md, const doub
 	int end = half ? w->n / 2 : w->n;
 	ptrdiff_t glen = LANES_W * (2 * (end + 1) + (nf + 1) * DL_WORDS(end));
 	for (int g = 0; g < n; g += 2 * LANES_W) {
+		/* (the lanes past n: copies of a point) */
 		L_(grp) gr[2];
-		int ng = g + LANES_W < n ? 2 : 1;
+		int ng = 2;
 		for (int h = 0; h < ng; h++)
 			L_(begin)(&gr[h], w, md, cd + g + h * LANES_W, half, f, nf, map, scratch + h * glen);
-		if (ng == 2)
-			while (gr[0].live | gr[1].live) {
-				if (gr[0].live)
-					L_(step)(&gr[0], md);
-				if (gr[1].live)
-					L_(step)(&gr[1], md);
-			}
-		else
-			while (gr[0].live)
-				L_(step)(&gr[0], md);
+		while (gr[0].live | gr[1].live)
+			L_(step)(gr, md);
 		for (int h = 0; h < ng; h++)
 			L_(finish)(&gr[h], md, half);
 		for (int h = 0; h < ng; h++)
