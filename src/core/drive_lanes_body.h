@@ -541,62 +541,66 @@ LANES_ATTR static void L_(close_run)(const dmodel *md, L_(sweep) * q, vm m, vd b
 	q->nr = L_(sel)(m, q->nr + 1, q->nr);
 }
 
-/* drive_runs.c's dsweep_seek in every lane not done: returns the lanes
- * with candidates, cand[k] where function k is one (its value at ii + 1
- * in yr[k]); the others are done */
-LANES_ATTR static vm L_(seek)(const dmodel *md, const L_(lane) * ln, L_(sweep) * q, vm cand[3],
-			      vd yr[3])
+/* drive_runs.c's dsweep_seek in every lane not done, of both groups:
+ * ready[h], the lanes with candidates, cand[h][k] where function k is
+ * one (its value at ii + 1 in yr[h][k]); the others are done */
+LANES_ATTR static void L_(seek)(L_(grp) * gr, vm ready[2], vm cand[2][3], vd yr[2][3])
 {
-	int end = q->end;
-	vm ready = { 0 };
-	vd z = { 0 }, *A = q->fA, *B = q->fB, *G = q->fG;
-	(void)md;
+	vd z = { 0 };
+	vm todo[2];
+	DL_BOTH ready[h] = (vm){ 0 };
 	for (;;) {
-		vm todo = ~q->done & ~ready;
-		if (!L_(any)(todo))
-			return ready;
+		DL_BOTH todo[h] = ~gr[h].q.done & ~ready[h];
+		if (!L_(any)(todo[0] | todo[1]))
+			return;
 		DL_STAT(2);
-		vm fresh = todo & ~q->inseg;
-		if (L_(any)(fresh)) {
-			for (int l = 0; l < LANES_W; l++)
-				if (fresh[l]) {
-					int i = L_(next_change)(&ln[l], q->sv[l], q->sh[l], q->ii[l] + 1, end);
-					q->ii[l] = i;
-					if (i >= end)
-						q->done[l] = -1;
+		DL_BOTH {
+			L_(sweep) *q = &gr[h].q;
+			const L_(lane) *ln = gr[h].ln;
+			const vd *A = q->fA, *B = q->fB, *G = q->fG;
+			int end = q->end;
+			vm fresh = todo[h] & ~q->inseg;
+			if (L_(any)(fresh)) {
+				for (int l = 0; l < LANES_W; l++)
+					if (fresh[l]) {
+						int i = L_(next_change)(&ln[l], q->sv[l], q->sh[l], q->ii[l] + 1, end);
+						q->ii[l] = i;
+						if (i >= end)
+							q->done[l] = -1;
+					}
+				q->di = __builtin_convertvector(q->ii, vd);
+				todo[h] &= ~q->done;
+				fresh &= ~q->done;
+				q->inseg |= fresh;
+				q->guard = L_(sel)(fresh, z, q->guard);
+				q->lo = L_(sel)(fresh, z, q->lo);
+				for (int o = 0; o < 4; o++) {
+					vd T, V;
+					L_(at)(ln, q->ii, o - 1, end, &T, &V);
+					q->sT[o] = L_(sel)(fresh, T, q->sT[o]);
+					q->sV[o] = L_(sel)(fresh, V, q->sV[o]);
 				}
-			q->di = __builtin_convertvector(q->ii, vd);
-			todo &= ~q->done;
-			fresh &= ~q->done;
-			q->inseg |= fresh;
-			q->guard = L_(sel)(fresh, z, q->guard);
-			q->lo = L_(sel)(fresh, z, q->lo);
-			for (int o = 0; o < 4; o++) {
-				vd T, V;
-				L_(at)(ln, q->ii, o - 1, end, &T, &V);
-				q->sT[o] = L_(sel)(fresh, T, q->sT[o]);
-				q->sV[o] = L_(sel)(fresh, V, q->sV[o]);
+				for (int k = 0; k < 3; k++)
+					q->y[k] = L_(sel)(fresh, A[k] * q->sT[1] + B[k] * q->sV[1] + G[k], q->y[k]);
 			}
-			for (int k = 0; k < 3; k++)
-				q->y[k] = L_(sel)(fresh, A[k] * q->sT[1] + B[k] * q->sV[1] + G[k], q->y[k]);
+			/* a segment's breakpoints past the guard: to the scalar sweep */
+			vm full = todo[h] & (vm)(q->guard == DSWEEP_GUARD);
+			q->bad |= full;
+			q->done |= full;
+			todo[h] &= ~full;
+			q->guard = L_(sel)(todo[h], q->guard + 1, q->guard);
+			vd Tn = q->sT[2], Vn = q->sV[2];
+			vm has = { 0 };
+			for (int k = 0; k < 3; k++) {
+				vd r = A[k] * Tn + B[k] * Vn + G[k];
+				vm c = todo[h] & ((vm)(q->y[k] < 0) ^ (vm)(r < 0));
+				cand[h][k] = c | (cand[h][k] & ~todo[h]);
+				yr[h][k] = L_(sel)(todo[h], r, yr[h][k]);
+				has |= c;
+			}
+			ready[h] |= has;
+			q->inseg &= ~(todo[h] & ~has);
 		}
-		/* a segment's breakpoints past the guard: to the scalar sweep */
-		vm full = todo & (vm)(q->guard == DSWEEP_GUARD);
-		q->bad |= full;
-		q->done |= full;
-		todo &= ~full;
-		q->guard = L_(sel)(todo, q->guard + 1, q->guard);
-		vd Tn = q->sT[2], Vn = q->sV[2];
-		vm has = { 0 };
-		for (int k = 0; k < 3; k++) {
-			vd r = A[k] * Tn + B[k] * Vn + G[k];
-			vm c = todo & ((vm)(q->y[k] < 0) ^ (vm)(r < 0));
-			cand[k] = c | (cand[k] & ~todo);
-			yr[k] = L_(sel)(todo, r, yr[k]);
-			has |= c;
-		}
-		ready |= has;
-		q->inseg &= ~(todo & ~has);
 	}
 }
 
@@ -738,13 +742,8 @@ LANES_ATTR static void L_(step)(L_(grp) * gr, const dmodel *md)
 {
 	vm cand[2][3] = { { { 0 } } }, ready[2], cm[2];
 	vd yr[2][3] = { { { 0 } } }, cut[2], which[2], phi[2][NB], tv[2][2], t[2], z = { 0 };
-	DL_BOTH {
-		ready[h] = (vm){ 0 };
-		if (gr[h].live) {
-			ready[h] = L_(seek)(md, gr[h].ln, &gr[h].q, cand[h], yr[h]);
-			gr[h].live = L_(any)(ready[h]);
-		}
-	}
+	L_(seek)(gr, ready, cand, yr);
+	DL_BOTH gr[h].live = L_(any)(ready[h]);
 	if (!(gr[0].live | gr[1].live))
 		return;
 	L_(roots)(gr, ready, cand, yr, cut, which);
