@@ -185,6 +185,7 @@ typedef struct {
 	int dd_per_point;   /* the direct drive varies with a stiffness axis (gear_ratio) */
 	int peaks;          /* a peak is asked for */
 	int drive_many;     /* the springs' drive means by the batch */
+	vsx_drive drive;    /* without dd_per_point, every point's */
 } job;
 
 /* points whose p_avg is computed together (vsx_power_avg_many) */
@@ -195,7 +196,7 @@ typedef struct {
 	vsx_power *w;
 	double *scratch;
 	vsx_power_model pm[BATCH]; /* of the points waiting for their p_avg */
-	vsx_drive dr[BATCH];       /* their drives, with drive_many */
+	vsx_drive dr[BATCH];       /* their drives, with drive_many and dd_per_point */
 	vsx_drive_result r[BATCH]; /* flush's */
 	size_t pk;                 /* the first one's index in val */
 	int npm;
@@ -312,12 +313,16 @@ static void prepare(worker *wk, const vsx_params *p, size_t combo)
 static void flush_drive(worker *wk)
 {
 	vsx_map *m = wk->j->m;
-	for (int i0 = 0, i1; i0 < wk->npm; i0 = i1) {
-		for (i1 = i0 + 1; i1 < wk->npm && !memcmp(&wk->dr[i1], &wk->dr[i0], sizeof wk->dr[0]); i1++)
-			;
-		vsx_drive_eval_means_many(wk->w, wk->pm + i0, i1 - i0, &wk->dr[i0], wk->scratch,
-					  wk->r + i0);
-	}
+	if (!wk->j->dd_per_point)
+		vsx_drive_eval_means_many(wk->w, wk->pm, wk->npm, &wk->j->drive, wk->scratch, wk->r);
+	else
+		for (int i0 = 0, i1; i0 < wk->npm; i0 = i1) {
+			for (i1 = i0 + 1;
+			     i1 < wk->npm && !memcmp(&wk->dr[i1], &wk->dr[i0], sizeof wk->dr[0]); i1++)
+				;
+			vsx_drive_eval_means_many(wk->w, wk->pm + i0, i1 - i0, &wk->dr[i0], wk->scratch,
+						  wk->r + i0);
+		}
 	for (int v = 0; v < m->nvalues; v++)
 		if (springs_drive(&m->value[v]))
 			for (int i = 0; i < wk->npm; i++)
@@ -367,13 +372,14 @@ static void run_point(worker *wk, vsx_params *p, const int *idx, int from, size_
 	vsx_power_model_from_params(p, pm);
 	vsx_drive dr;
 	vsx_drive_result r;
-	if (j->need_drive || j->need_dd_drive)
+	if ((j->need_drive && !j->drive_many) || j->need_dd_drive || j->dd_per_point)
 		vsx_drive_from_params(p, &dr);
 	void (*eval)(const vsx_power *, const vsx_power_model *, const vsx_drive *, double *,
 		     vsx_drive_result *) = j->peaks ? vsx_drive_eval_model : vsx_drive_eval_means;
-	if (j->drive_many)
-		wk->dr[wk->npm - 1] = dr;
-	else if (j->need_drive)
+	if (j->drive_many) {
+		if (j->dd_per_point)
+			wk->dr[wk->npm - 1] = dr;
+	} else if (j->need_drive)
 		eval(wk->w, pm, &dr, wk->scratch, &r);
 	if (j->need_dd_drive && (fresh || j->dd_per_point)) {
 		vsx_power_model dm;
@@ -522,6 +528,7 @@ int vsx_map_run_block(vsx_map *m, const vsx_params *base, const vsx_axis *axes, 
 	}
 	for (int i = j.last + 1; i < naxes; i++)
 		j.suffix *= (size_t)axes[i].n;
+	vsx_drive_from_params(base, &j.drive);
 	if (nthreads <= 0) {
 		long c = sysconf(_SC_NPROCESSORS_ONLN);
 		nthreads = c > 0 ? (int)c : 1;
