@@ -20,6 +20,7 @@
 
 #include "vsx/drive.h"
 #include "vsx/power.h"
+#include "vsx/traj.h"
 
 static const double TAU = 2 * M_PI;
 static const double DEG = M_PI / 180;
@@ -189,6 +190,95 @@ static void test_limits(void **state)
 	}
 }
 
+/* vsx_drive_eval_means_many at every vector level gives
+ * vsx_drive_eval_means's bits (one point at a time through the scalar
+ * sweep), field by field: over a grid of the SioPEA cube and points of
+ * its rarer sweeps (two to three roots of one step, tau_i's zeros
+ * inside the half period, the valley), with and without Coulomb and
+ * viscous friction (more sign functions, the antiderivatives of X and
+ * q_i'), over a half-wave symmetric trajectory and one with an even
+ * harmonic (the whole period), for counts that leave lanes unused; and
+ * a trajectory of many harmonics, which the lanes leave to the scalar
+ * sweep. */
+static void lanes_agree(const vsx_params *base, int np, const char *what)
+{
+	static const double extra[][3] = { { 40, 700, 170 }, { 10, 230, 190 }, { 20, 210, 180 },
+					   { 60, 480, 160 }, { 340, 460, 90 }, { 180, 10, 30 } };
+	enum { NX = sizeof extra / sizeof extra[0], MAXP = 64 };
+	vsx_params p = *base;
+	vsx_traj *tr;
+	vsx_err e;
+	assert_int_equal(vsx_traj_alloc(&p, &tr, &e), 0);
+	vsx_power *w = vsx_power_alloc(vsx_power_size(tr));
+	double *scratch = w ? malloc(sizeof(double) * (size_t)vsx_drive_scratch_len(w)) : NULL;
+	assert_non_null(scratch);
+	vsx_power_prepare(w, tr, p.freq_hz, p.I_o, p.gravity ? p.m_o * p.g * p.l : 0);
+	vsx_power_model m[MAXP];
+	vsx_drive_result want[MAXP], got[MAXP];
+	vsx_drive dr;
+	vsx_drive_from_params(&p, &dr);
+	assert_true(np <= MAXP);
+	for (int i = 0; i < np; i++) {
+		if (i < NX) {
+			p.k_s = extra[i][0], p.k_pi = extra[i][1], p.k_po = extra[i][2];
+		} else {
+			int g = i - NX;
+			p.k_s = 10 + 740.0 * (g % 5) / 4;
+			p.k_pi = 10 + 740.0 * (g / 5 % 4) / 3;
+			p.k_po = 10 + 740.0 * (g / 20 % 4) / 3;
+		}
+		vsx_power_model_from_params(&p, &m[i]);
+		vsx_drive_eval_means(w, &m[i], &dr, scratch, &want[i]);
+	}
+	int top = vsx_power_simd(VSX_SIMD_BEST);
+	for (int level = VSX_SIMD_NONE; level <= top; level++) {
+		assert_int_equal(vsx_power_simd(level), level);
+		/* all at once, and a count that ends inside a group of lanes */
+		for (int cut = np; cut >= np - 3 && cut > 0; cut -= 3) {
+			vsx_drive_eval_means_many(w, m, cut, &dr, scratch, got);
+			for (int i = 0; i < cut; i++) {
+				const double *a = (const double *)&got[i], *b = (const double *)&want[i];
+				for (size_t k = 0; k < sizeof got[i] / sizeof *a; k++)
+					if (memcmp(&a[k], &b[k], sizeof *a))
+						fail_msg("%s, level %d, %d points, point %d, field %zu: %.17g, "
+							 "one at a time %.17g",
+							 what, level, cut, i, k, a[k], b[k]);
+			}
+		}
+	}
+	vsx_power_simd(VSX_SIMD_BEST);
+	free(scratch);
+	vsx_power_free(w);
+	vsx_traj_free(tr);
+}
+
+static void test_lanes_agree(void **state)
+{
+	(void)state;
+	vsx_params p;
+	vsx_err e;
+	vsx_params_default(&p);
+	p.topology = VSX_SIOPEA;
+	lanes_agree(&p, 47, "sine");
+	p.tau_fric = 0.4, p.d_fric = 0.05, p.regen = 0.5;
+	lanes_agree(&p, 38, "sine with friction");
+	assert_int_equal(vsx_param_assign(&p, "trajectory=harmonics", &e), 0);
+	assert_int_equal(vsx_param_assign(&p, "harmonics=10/0,2/30,1/70", &e), 0);
+	lanes_agree(&p, 29, "an even harmonic, friction");
+	p.tau_fric = p.d_fric = 0;
+	lanes_agree(&p, 22, "an even harmonic");
+	assert_int_equal(vsx_param_assign(&p, "harmonics=20/0,10/111,6.6/296,5/195", &e), 0);
+	lanes_agree(&p, 21, "nine harmonics of 512 samples");
+	/* test_many_harmonics's: 142 harmonics kept, too many for the lanes */
+	assert_int_equal(vsx_param_assign(&p, "harmonics=20/0,14.1421/37,11.547/74,10/111,"
+						"8.94427/148,8.16497/185,7.55929/222,7.07107/259,"
+						"6.66667/296,6.32456/333,6.03023/10,5.7735/47,"
+						"5.547/84,5.34522/121,5.16398/158,5/195",
+					  &e),
+			 0);
+	lanes_agree(&p, 2, "many harmonics: the scalar sweep");
+}
+
 /* ---- midpoint sums of the contract ---- */
 typedef struct {
 	double pos, elec, joule, tau2, tpk, qpk, i2, ipk, upk, dd;
@@ -280,6 +370,7 @@ int main(void)
 		cmocka_unit_test(test_joule_ideal_gear),
 		cmocka_unit_test(test_friction_on_a_sine),
 		cmocka_unit_test(test_limits),
+		cmocka_unit_test(test_lanes_agree),
 		cmocka_unit_test(test_brute_force),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
