@@ -397,6 +397,7 @@ typedef struct {
 	vm inseg, done, bad;
 	vd fA[3], fB[3], fG[3]; /* the functions of the signs sv, sh */
 	vd sT[4], sV[4];        /* the samples at ii - 1 .. ii + 2 */
+	vm chg[NVAR];           /* end < 64: each lane's mask word of each variant */
 	vd prev[NB];
 	vd ppos, pa, ta2, g2ta2, pe_pos, pe_neg;
 } L_(sweep);
@@ -561,13 +562,31 @@ LANES_ATTR static void L_(seek)(L_(grp) * gr, vm ready[2], vm cand[2][3], vd yr[
 			int end = q->end;
 			vm fresh = todo[h] & ~q->inseg;
 			if (L_(any)(fresh)) {
-				for (int l = 0; l < LANES_W; l++)
-					if (fresh[l]) {
-						int i = L_(next_change)(&ln[l], q->sv[l], q->sh[l], q->ii[l] + 1, end);
-						q->ii[l] = i;
-						if (i >= end)
-							q->done[l] = -1;
-					}
+				if (end < 64) {
+					/* dsig_next_change in one word: the variants' words of
+					 * the signs, the bits from ii + 1 */
+					const vm *c = q->chg;
+					vm p = (vm)(q->sv > 0), n = (vm)(q->sv < 0), s = (vm)(q->sh < 0);
+					vm b = (c[1] & p) | (c[2] & ~p);
+					vm e = (((c[6] & s) | (c[5] & ~s)) & n) | (((c[4] & s) | (c[3] & ~s)) & ~n);
+					vm from = __builtin_convertvector(q->ii + 1, vm);
+					vm x = (c[0] | b | e) & ((vm){ 0 } - 1) << from;
+					for (int l = 0; l < LANES_W; l++)
+						if (fresh[l]) {
+							int i = x[l] ? __builtin_ctzll((uint64_t)x[l]) : end;
+							q->ii[l] = i;
+							if (i >= end)
+								q->done[l] = -1;
+						}
+				} else
+					for (int l = 0; l < LANES_W; l++)
+						if (fresh[l]) {
+							int i = L_(next_change)(&ln[l], q->sv[l], q->sh[l],
+										q->ii[l] + 1, end);
+							q->ii[l] = i;
+							if (i >= end)
+								q->done[l] = -1;
+						}
 				q->di = __builtin_convertvector(q->ii, vd);
 				todo[h] &= ~q->done;
 				fresh &= ~q->done;
@@ -724,6 +743,10 @@ LANES_ATTR static void L_(begin)(L_(grp) * gr, const vsx_power *w, const dmodel 
 	L_(ser_init)(&gr->x, w, cd, md->dr->d_fric, md->dr->tau_fric != 0, half);
 	DL_STAT(0);
 	memset(q, 0, sizeof *q);
+	if (end < 64)
+		for (int k = 0; k < NVAR; k++)
+			for (int l = 0; l < LANES_W; l++)
+				q->chg[k][l] = (int64_t)ln[l].chg[k][0];
 	q->end = end;
 	q->max = z + DSWEEP_MAXRUNS(w->n);
 	q->ii = (vi){ 0 } - 1;
