@@ -42,6 +42,10 @@ static unsigned long long dl_t;
 
 /* the 64-bit words of a mask of samples 0 .. end */
 #define DL_WORDS(end) (((end) + 1 + 63) / 64)
+/* x rounded up to a multiple of k */
+#define DL_UP(x, k) (((x) + (k) - 1) / (k) * (k))
+/* doubles for a lane's samples 0 .. end, whole vectors of the widest */
+#define DL_ROOM(end) DL_UP((end) + 1, 8)
 
 #define LANES_CAT_(a, b) a##b
 #define LANES_CAT(a, b) LANES_CAT_(a, b)
@@ -110,7 +114,7 @@ static inline dvd2_t sqrt2(dvd2_t x)
 int drive_lanes_scratch_len(const vsx_power *w)
 {
 	/* each lane's samples and masks (LANES_FN's lanes_at) */
-	return DRIVE_LANES * (2 * (w->n + 1) + (NVAR + 1) * DL_WORDS(w->n));
+	return DRIVE_LANES * (2 * DL_ROOM(w->n) + (NVAR + 1) * DL_WORDS(w->n));
 }
 
 int drive_lanes(const vsx_power *w, const dmodel *md, const double *cd, int n, int half,

@@ -50,6 +50,7 @@ LANES_ATTR static inline __attribute__((always_inline)) void L_(product)(int nh,
 {
 	for (int m = 0; m < np; m++)
 		pa[m] = pb[m] = (vd){ 0 };
+#pragma GCC unroll 8
 	for (int j = 0; j < nh; j++) {
 		vd a = xa[j], b = xb[j];
 		if (sq) {
@@ -60,6 +61,7 @@ LANES_ATTR static inline __attribute__((always_inline)) void L_(product)(int nh,
 			a *= 0.5;
 			b *= 0.5;
 		}
+#pragma GCC unroll 8
 		for (int l = sq ? j + 1 : 0; l < nh; l++) {
 			vd p = a * ya[l], q = b * yb[l], r = a * yb[l], u = b * ya[l];
 			pa[j + l + k0] += p - q;
@@ -417,6 +419,11 @@ LANES_ATTR static void L_(samples)(const vsx_power *w, const double *cd, int end
 				   int nf, L_(lane) * ln)
 {
 	int n = w->n, m = end < n ? end + 1 : n, ns = end + 1, nw = DL_WORDS(end);
+	/* over half the period: whole vectors past the end, the basis read
+	 * within its n samples, the bits past the end dropped */
+	int pad = end < n && DL_UP(ns, LANES_W) <= n;
+	if (pad)
+		m = DL_UP(ns, LANES_W);
 	const double *x0 = w->x[Q2], *x1 = w->x[T2], *x2 = w->x[T0], *x3 = w->x[Q0];
 	const double *q0 = w->x[Q1], *q1 = w->x[T1];
 	for (int l = 0; l < LANES_W; l++) {
@@ -450,7 +457,8 @@ LANES_ATTR static void L_(samples)(const vsx_power *w, const double *cd, int end
 			for (int wd = 0; wd < nw; wd++) {
 				uint64_t bits = 0;
 				int j = wd * 64, top = j + 64 < ns ? j + 64 : ns;
-				for (; j + LANES_W <= top; j += LANES_W) {
+				int vtop = pad ? DL_UP(top, LANES_W) : top;
+				for (; j + LANES_W <= vtop; j += LANES_W) {
 					vd t, u;
 					memcpy(&t, tau + j, sizeof t);
 					memcpy(&u, v + j, sizeof u);
@@ -458,6 +466,8 @@ LANES_ATTR static void L_(samples)(const vsx_power *w, const double *cd, int end
 				}
 				for (; j < top; j++)
 					bits |= (uint64_t)(f[k].a * tau[j] + f[k].b * v[j] + f[k].g < 0) << (j & 63);
+				if (top - wd * 64 < 64)
+					bits &= ~(~0ULL << (top - wd * 64));
 				x[wd] = bits;
 			}
 			for (int wd = 0; wd < nw; wd++)
@@ -715,15 +725,16 @@ LANES_ATTR static void L_(cut)(const dmodel *md, L_(sweep) * q, vm m, vd cut, vd
 static inline void L_(lanes_at)(L_(lane) * ln, double *scratch, int end, int nf, const int *map)
 {
 	int nw = DL_WORDS(end);
-	ptrdiff_t stride = 2 * (end + 1) + (nf + 1) * nw;
+	ptrdiff_t stride = 2 * DL_ROOM(end) + (nf + 1) * nw;
 	for (int l = 0; l < LANES_W; l++) {
 		double *p = scratch + l * stride;
 		ln[l].stride = stride;
-		ln[l].tau = p, p += end + 1;
-		ln[l].v = p, p += end + 1;
+		ln[l].tau = p, p += DL_ROOM(end);
+		ln[l].v = p, p += DL_ROOM(end);
 		for (int k = 0; k <= nf; k++)
 			ln[l].mask[k] = (uint64_t *)p, p += nw;
-		memset(ln[l].mask[nf], 0, sizeof(uint64_t) * (size_t)nw);
+		for (int wd = 0; wd < nw; wd++)
+			ln[l].mask[nf][wd] = 0;
 		for (int k = 0; k < NVAR; k++)
 			ln[l].chg[k] = ln[l].mask[map[k] < 0 ? nf : map[k]];
 	}
@@ -860,7 +871,7 @@ LANES_ATTR static void LANES_FN(const vsx_power *w, const dmodel *md, const doub
 		map[k] = j;
 	}
 	int end = half ? w->n / 2 : w->n;
-	ptrdiff_t glen = LANES_W * (2 * (end + 1) + (nf + 1) * DL_WORDS(end));
+	ptrdiff_t glen = LANES_W * (2 * DL_ROOM(end) + (nf + 1) * DL_WORDS(end));
 	for (int g = 0; g < n; g += 2 * LANES_W) {
 		/* (the lanes past n: copies of a point) */
 		L_(grp) gr[2];
