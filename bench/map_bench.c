@@ -66,8 +66,10 @@ int main(int argc, char **argv)
 			simd = atoi(argv[i + 1]);
 		else if (!strcmp(argv[i], "--metric")) {
 			int k = vsx_metric_find(argv[i + 1]);
-			if (k < 0)
-				return fprintf(stderr, "map_bench: unknown metric %s\n", argv[i + 1]), 2;
+			if (k < 0) {
+				fprintf(stderr, "map_bench: unknown metric %s\n", argv[i + 1]);
+				return 2;
+			}
 			metric = (vsx_metric)k;
 		}
 	}

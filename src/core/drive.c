@@ -44,8 +44,7 @@ static double elec(const vsx_drive *dr, const dsums *r, double T)
 	return (r->pe_pos + dr->regen * r->pe_neg) / T;
 }
 
-void drive_results(const vsx_drive *dr, const dsums *t, double T, int peaks,
-		   vsx_drive_result *r)
+void drive_results(const vsx_drive *dr, const dsums *t, double T, int peaks, vsx_drive_result *r)
 {
 	double kn = dr->k_t * dr->n;
 	r->p_pos = t->ppos / T;
@@ -69,8 +68,8 @@ void drive_results(const vsx_drive *dr, const dsums *t, double T, int peaks,
 	r->p_dd_elec = NAN;
 }
 
-static void eval_model(const vsx_power *w, const vsx_power_model *m, const vsx_drive *dr,
-		       int peaks, double *scratch, vsx_drive_result *r)
+static void eval_model(const vsx_power *w, const vsx_power_model *m, const vsx_drive *dr, int peaks,
+		       double *scratch, vsx_drive_result *r)
 {
 	double c[4], d[2];
 	dsums t;
@@ -199,7 +198,8 @@ int vsx_drive_trajectory(const vsx_params *p, int npts, vsx_drive_point *spring,
 		vsx_power_model dd;
 		vsx_drive_direct(&m, &dd);
 		vsx_power_coefficients(&dd, c, d);
-		dsig_init(&s, w, c, d, md.var, md.motoring, dr.d_fric, dr.tau_fric != 0, 0, scratch);
+		dsig_init(&s, w, c, d, md.var, md.motoring, dr.d_fric, dr.tau_fric != 0, 0,
+			  scratch);
 		points(&s, &dr, npts, direct);
 	}
 	free(scratch);

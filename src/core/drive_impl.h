@@ -11,10 +11,10 @@
 
 typedef struct {
 	const vsx_drive *dr;
-	double cR;          /* R_a / (k_t n)^2 */
-	double g[2];        /* g where P_a >= 0 and where P_a < 0 */
-	dlin var[NVAR];     /* the sign functions (variant) */
-	unsigned motoring;  /* the variants never searched between samples */
+	double cR;         /* R_a / (k_t n)^2 */
+	double g[2];       /* g where P_a >= 0 and where P_a < 0 */
+	dlin var[NVAR];    /* the sign functions (variant) */
+	unsigned motoring; /* the variants never searched between samples */
 } dmodel;
 
 void dmodel_init(dmodel *md, const vsx_drive *dr);
@@ -71,8 +71,7 @@ void dsweep_point(const vsx_power *w, const dmodel *md, const double c[4], const
 #define DSWEEP_GUARD 16
 
 /* drive.c: the results of the sums t over the period T */
-void drive_results(const vsx_drive *dr, const dsums *t, double T, int peaks,
-		   vsx_drive_result *r);
+void drive_results(const vsx_drive *dr, const dsums *t, double T, int peaks, vsx_drive_result *r);
 
 /* drive_lanes.c: the means (drive_results without peaks) of n <=
  * DRIVE_LANES points of one model, the coefficients cd rows of

@@ -23,19 +23,6 @@
 #define DL_MAXH 16
 #define DL_MAXP (2 * DL_MAXH)
 
-#ifdef DL_STATS
-#include <x86intrin.h>
-long dl_stat[16];
-static unsigned long long dl_t;
-#define DL_STAT(k) (dl_stat[k]++)
-#define DL_T0() (dl_t = __rdtsc())
-#define DL_T(k) do { unsigned long long t_ = __rdtsc(); dl_stat[k] += (long)(t_ - dl_t); dl_t = t_; } while (0)
-#else
-#define DL_STAT(k) ((void)0)
-#define DL_T0() ((void)0)
-#define DL_T(k) ((void)0)
-#endif
-
 /* the statement after it for each of the two groups h of a step, one
  * after the other (their chains of operations side by side) */
 #define DL_BOTH _Pragma("GCC unroll 2") for (int h = 0; h < 2; h++)
@@ -43,7 +30,7 @@ static unsigned long long dl_t;
 /* the 64-bit words of a mask of samples 0 .. end */
 #define DL_WORDS(end) (((end) + 1 + 63) / 64)
 /* x rounded up to a multiple of k */
-#define DL_UP(x, k) (((x) + (k) - 1) / (k) * (k))
+#define DL_UP(x, k) (((x) + (k)-1) / (k) * (k))
 /* doubles for a lane's samples 0 .. end, whole vectors of the widest */
 #define DL_ROOM(end) DL_UP((end) + 1, 8)
 
@@ -79,7 +66,7 @@ static inline dvd2_t sqrt2(dvd2_t x)
 #define LANES_W 4
 #define LANES_FN lanes_avx2
 #define LANES_ATTR __attribute__((target("avx2")))
-#define LANES_NEG(y)                                                                             \
+#define LANES_NEG(y)                                                                               \
 	(unsigned)_mm256_movemask_pd(_mm256_cmp_pd((__m256d)(y), _mm256_setzero_pd(), _CMP_LT_OQ))
 #define LANES_GATHER(base, idx) (vd) _mm256_i32gather_pd((base), (__m128i)(idx), 8)
 #define LANES_ANY(m) (_mm256_movemask_pd((__m256d)(m)) != 0)

@@ -42,7 +42,8 @@ void dmodel_init(dmodel *md, const vsx_drive *dr)
 		md->var[var_a(sv)] = (dlin){ 1, dr->d_fric, dr->tau_fric * sv };
 		for (int b = 0; b < 2; b++) {
 			double sh = b ? -1 : 1, cg = md->cR * run_g(md, sv, sh);
-			md->var[var_e(sv, sh)] = (dlin){ cg, cg * dr->d_fric + 1, cg * dr->tau_fric * sv };
+			md->var[var_e(sv, sh)] =
+				(dlin){ cg, cg * dr->d_fric + 1, cg * dr->tau_fric * sv };
 		}
 	}
 	/* where P_a >= 0, f_e has the sign of tau_a and q_i' (no zero of
@@ -158,7 +159,6 @@ static void close_run(dsweep *st, const dsig *s, const dmodel *md, double b, con
 	memcpy(st->prev, phi, sizeof st->prev);
 	st->nr++;
 }
-
 
 void dsweep_begin(dsweep *st, const dsig *s, const dmodel *md, int peaks, int half)
 {

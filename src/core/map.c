@@ -314,19 +314,22 @@ static void flush_drive(worker *wk)
 {
 	vsx_map *m = wk->j->m;
 	if (!wk->j->dd_per_point)
-		vsx_drive_eval_means_many(wk->w, wk->pm, wk->npm, &wk->j->drive, wk->scratch, wk->r);
+		vsx_drive_eval_means_many(wk->w, wk->pm, wk->npm, &wk->j->drive, wk->scratch,
+					  wk->r);
 	else
 		for (int i0 = 0, i1; i0 < wk->npm; i0 = i1) {
 			for (i1 = i0 + 1;
-			     i1 < wk->npm && !memcmp(&wk->dr[i1], &wk->dr[i0], sizeof wk->dr[0]); i1++)
+			     i1 < wk->npm && !memcmp(&wk->dr[i1], &wk->dr[i0], sizeof wk->dr[0]);
+			     i1++)
 				;
-			vsx_drive_eval_means_many(wk->w, wk->pm + i0, i1 - i0, &wk->dr[i0], wk->scratch,
-						  wk->r + i0);
+			vsx_drive_eval_means_many(wk->w, wk->pm + i0, i1 - i0, &wk->dr[i0],
+						  wk->scratch, wk->r + i0);
 		}
 	for (int v = 0; v < m->nvalues; v++)
 		if (springs_drive(&m->value[v]))
 			for (int i = 0; i < wk->npm; i++)
-				m->val[v][wk->pk + (size_t)i] = vsx_metric_get(m->value[v].metric, NULL, &wk->r[i]);
+				m->val[v][wk->pk + (size_t)i] =
+					vsx_metric_get(m->value[v].metric, NULL, &wk->r[i]);
 }
 
 /* the batch's values of the points waiting into their columns */

@@ -237,10 +237,12 @@ static void lanes_agree(const vsx_params *base, int np, const char *what)
 		for (int cut = np; cut >= np - 3 && cut > 0; cut -= 3) {
 			vsx_drive_eval_means_many(w, m, cut, &dr, scratch, got);
 			for (int i = 0; i < cut; i++) {
-				const double *a = (const double *)&got[i], *b = (const double *)&want[i];
+				const double *a = (const double *)&got[i],
+					     *b = (const double *)&want[i];
 				for (size_t k = 0; k < sizeof got[i] / sizeof *a; k++)
 					if (memcmp(&a[k], &b[k], sizeof *a))
-						fail_msg("%s, level %d, %d points, point %d, field %zu: %.17g, "
+						fail_msg("%s, level %d, %d points, point %d, field "
+							 "%zu: %.17g, "
 							 "one at a time %.17g",
 							 what, level, cut, i, k, a[k], b[k]);
 			}
@@ -270,10 +272,11 @@ static void test_lanes_agree(void **state)
 	assert_int_equal(vsx_param_assign(&p, "harmonics=20/0,10/111,6.6/296,5/195", &e), 0);
 	lanes_agree(&p, 21, "nine harmonics of 512 samples");
 	/* test_many_harmonics's: 142 harmonics kept, too many for the lanes */
-	assert_int_equal(vsx_param_assign(&p, "harmonics=20/0,14.1421/37,11.547/74,10/111,"
-						"8.94427/148,8.16497/185,7.55929/222,7.07107/259,"
-						"6.66667/296,6.32456/333,6.03023/10,5.7735/47,"
-						"5.547/84,5.34522/121,5.16398/158,5/195",
+	assert_int_equal(vsx_param_assign(&p,
+					  "harmonics=20/0,14.1421/37,11.547/74,10/111,"
+					  "8.94427/148,8.16497/185,7.55929/222,7.07107/259,"
+					  "6.66667/296,6.32456/333,6.03023/10,5.7735/47,"
+					  "5.547/84,5.34522/121,5.16398/158,5/195",
 					  &e),
 			 0);
 	lanes_agree(&p, 2, "many harmonics: the scalar sweep");
@@ -364,14 +367,10 @@ static void test_brute_force(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(test_ideal_drive),
-		cmocka_unit_test(test_valley),
-		cmocka_unit_test(test_many_harmonics),
-		cmocka_unit_test(test_joule_ideal_gear),
-		cmocka_unit_test(test_friction_on_a_sine),
-		cmocka_unit_test(test_limits),
-		cmocka_unit_test(test_lanes_agree),
-		cmocka_unit_test(test_brute_force),
+		cmocka_unit_test(test_ideal_drive),        cmocka_unit_test(test_valley),
+		cmocka_unit_test(test_many_harmonics),     cmocka_unit_test(test_joule_ideal_gear),
+		cmocka_unit_test(test_friction_on_a_sine), cmocka_unit_test(test_limits),
+		cmocka_unit_test(test_lanes_agree),        cmocka_unit_test(test_brute_force),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
