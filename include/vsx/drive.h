@@ -54,7 +54,7 @@ void vsx_drive_eval_means(const vsx_power *w, const vsx_power_model *m, const vs
 			  double *scratch, vsx_drive_result *r);
 /* vsx_drive_eval_means of m[0 .. count - 1] through the one drive d
  * into r, several at once in vector lanes (the level of vsx_power_simd):
- * the same values */
+ * the same values; scratch as vsx_drive_eval's */
 void vsx_drive_eval_means_many(const vsx_power *w, const vsx_power_model *m, int count,
 			       const vsx_drive *d, double *scratch, vsx_drive_result *r);
 
