@@ -92,9 +92,19 @@ void vsx_view_spectrum(const vsx_view *v, vsx_grid *g);
  * (the shown point does not change the map). */
 void vsx_view_map_grid(const vsx_view *v, int cols, int rows, vsx_axis ax[2], vsx_params *base);
 /* The optimum of the map's plane: the map's metric over its two axes'
- * ranges, base's other values held (cancel: vsx_optim_cancel_on). */
-int vsx_view_map_optimum(const vsx_params *base, const vsx_axis ax[2], vsx_metric k,
-			 const atomic_int *cancel, vsx_optim_result *r, vsx_err *e);
+ * ranges, base's other values held; on a plane with a frequency axis
+ * (the SEA's, the PEA's) over the stiffness only, at p's frequency, the
+ * motion's (what the explorer's O sets). The result is over the plane's
+ * two axes either way (cancel: vsx_optim_cancel_on). */
+int vsx_view_map_optimum(const vsx_params *p, const vsx_params *base, const vsx_axis ax[2],
+			 vsx_metric k, const atomic_int *cancel, vsx_optim_result *r, vsx_err *e);
+/* The same in two steps, for a caller that runs the optimiser itself:
+ * the parameters q and axes oa it takes (returns their number), then
+ * its result r over them as one over the plane's axes */
+int vsx_view_map_optimum_request(const vsx_params *p, const vsx_params *base,
+				 const vsx_axis ax[2], vsx_params *q, vsx_optim_axis oa[2]);
+void vsx_view_map_optimum_place(const vsx_params *q, const vsx_axis ax[2],
+				const vsx_optim_result *r, vsx_optim_result *out);
 /* m NULL: the status text is shown instead of the map. opt: the
  * optimum of its plane, marked O (its ties as well, a flat direction as
  * a line); NULL: status, if not NULL, in its legend entry instead. */

@@ -219,7 +219,7 @@ int cmd_plot(int argc, char **argv)
 			break;
 		}
 		vsx_optim_result opt;
-		if (vsx_view_map_optimum(&base, ax, v.metric, NULL, &opt, &e)) {
+		if (vsx_view_map_optimum(v.p, &base, ax, v.metric, NULL, &opt, &e)) {
 			vsx_map_free(&m);
 			st = cli_error("plot: the optimum of the map: %s", e.msg);
 			break;

@@ -39,11 +39,8 @@ static void map_of(const app *a, const vsx_view *v, int w, int h, vsx_axis ax[2]
 {
 	vsx_view_map_grid(v, w, h, ax, base);
 	memset(q, 0, sizeof *q);
-	q->p = *base;
-	q->nax = 2;
+	q->nax = vsx_view_map_optimum_request(v->p, base, ax, &q->p, q->ax);
 	q->metric = a->metric;
-	for (int i = 0; i < 2; i++)
-		q->ax[i] = (vsx_optim_axis){ ax[i].key, ax[i].from, ax[i].to };
 }
 
 /* the Laws pane's optimal curve: the same for every value of the keys
@@ -107,8 +104,11 @@ static void pane_map(const app *a, const vsx_view *v, vsx_grid *g)
 	const vsx_map *m = mapjob_result(&a->job, &base, ax, a->metric);
 	if (m) {
 		const vsx_optim_result *r = optjob_result(&a->opt_map, &q);
-		vsx_view_map(v, m, r, r ? NULL : opt_note(&a->opt_map, &q, "optimum", note, sizeof note),
-			     g);
+		vsx_optim_result on_plane;
+		if (r)
+			vsx_view_map_optimum_place(&q.p, ax, r, &on_plane);
+		vsx_view_map(v, m, r ? &on_plane : NULL,
+			     r ? NULL : opt_note(&a->opt_map, &q, "optimum", note, sizeof note), g);
 		return;
 	}
 	char s[400], err[256];

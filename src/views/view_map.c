@@ -82,10 +82,14 @@ static void optimum(vsx_plot *pl, const vsx_optim_result *r, const vsx_axis ax[2
 	vsx_plot_mark(pl, r->x[0], r->x[1], glyph, col);
 	for (int t = 0; t < r->nties && t < VSX_OPTIM_MAX_TIES; t++)
 		vsx_plot_mark(pl, r->tie[t][0], r->tie[t][1], glyph, col);
+	char at[32] = "";
+	for (int k = 0; k < 2; k++)
+		if (!strcmp(ax[k].key->name, "freq_hz"))
+			snprintf(at, sizeof at, " at %.4g Hz", r->x[k]);
 	if (r->nties)
-		snprintf(label, sizeof label, "optimum, not unique: %d more as low", r->nties);
+		snprintf(label, sizeof label, "optimum%s, not unique: %d more as low", at, r->nties);
 	else
-		snprintf(label, sizeof label, "optimum");
+		snprintf(label, sizeof label, "optimum%s", at);
 	vsx_plot_key(pl, glyph, col, label);
 }
 

@@ -374,8 +374,10 @@ grep -q 'fill="#f0f0f0"' "$T/mg.svg" && grep -q 'fill="#303030"' "$T/mg.svg" &&
 
 # --- the optimum: the map's mark, the laws' optimal curve --------------------
 # The map marks the optimum of its plane O: vsx optimize over the map's two
-# axes (the sliders' ranges: freq_hz 0.1..3.5 Hz, k_s, k_po, k_pi 10..750),
-# the other keys held; read back from the SVG through the tick labels,
+# axes (the sliders' ranges: k_s, k_po, k_pi 10..750), the other keys held;
+# on a frequency plane (the SEA's, the PEA's) over the stiffness only, at
+# the frequency set (OM_X: the mark's x, the optimum's y); read back from
+# the SVG through the tick labels,
 # which stand on whole cells, so to half a cell (a mark's place is the
 # point's braille dot, within half a cell too).
 optmark() { # DESC OPTIMIZE_ARGS -- PLOT_ARGS
@@ -387,8 +389,10 @@ optmark() { # DESC OPTIMIZE_ARGS -- PLOT_ARGS
 		shift
 	done
 	shift
+	: >"$T/om.tsv"
+	[ -z "${OM_X:-}" ] || printf 'freq_hz\t%s\n' "$OM_X" >"$T/om.tsv"
 	# shellcheck disable=SC2086
-	"$VSX" optimize $om_opt >"$T/om.tsv" 2>/dev/null
+	"$VSX" optimize $om_opt >>"$T/om.tsv" 2>/dev/null
 	ok plot map "$@" --svg "$T/om.svg" --width 100 --height 30 || return
 	$SVGREAD marks "$T/om.svg" 0 O 0 0 >"$T/om.pts"
 	NCHECK=$((NCHECK + 1))
@@ -409,8 +413,18 @@ optmark() { # DESC OPTIMIZE_ARGS -- PLOT_ARGS
 	[ -z "$res" ] || fail "plot map $om_desc: $res"
 	NCHECK=$((NCHECK + 1))
 	grep -q '>optimum' "$T/om.svg" || fail "plot map $om_desc: no optimum in the legend"
+	if [ -n "${OM_X:-}" ]; then
+		NCHECK=$((NCHECK + 1))
+		grep -q ">optimum at $OM_X Hz<" "$T/om.svg" ||
+			fail "plot map $om_desc: the legend does not say 'optimum at $OM_X Hz'"
+	fi
 }
-optmark "(sea)" --vary freq_hz:0.1:3.5 --vary k_s:10:750 --
+OM_X=2.5
+optmark "(sea, at its 2.5 Hz)" --vary k_s:10:750 --
+OM_X=1.5
+optmark "(pea at 1.5 Hz)" -s topology=pea -s freq_hz=1.5 --vary k_p:10:750 -- \
+	-s topology=pea -s freq_hz=1.5
+OM_X=
 optmark "(sopea, P_elec)" -s topology=sopea --vary k_s:10:750 --vary k_po:10:750 \
 	--metric p_elec_w -- -s topology=sopea --metric p_elec_w
 optmark "(siopea, the slice at k_po 300)" -s topology=siopea -s k_po=300 --vary k_s:10:750 \
