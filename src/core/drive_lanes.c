@@ -56,11 +56,6 @@ static inline dvd2_t sqrt2(dvd2_t x)
 #define LANES_NEG(y) neg2(y)
 #define LANES_SQRT(x) sqrt2(x)
 #include "drive_lanes_body.h"
-#undef LANES_W
-#undef LANES_FN
-#undef LANES_ATTR
-#undef LANES_NEG
-#undef LANES_SQRT
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #define LANES_W 4
@@ -72,13 +67,6 @@ static inline dvd2_t sqrt2(dvd2_t x)
 #define LANES_ANY(m) (_mm256_movemask_pd((__m256d)(m)) != 0)
 #define LANES_SQRT(x) (vd) _mm256_sqrt_pd((__m256d)(x))
 #include "drive_lanes_body.h"
-#undef LANES_W
-#undef LANES_FN
-#undef LANES_ATTR
-#undef LANES_NEG
-#undef LANES_SQRT
-#undef LANES_GATHER
-#undef LANES_ANY
 
 #define LANES_W 8
 #define LANES_FN lanes_avx512
@@ -88,13 +76,6 @@ static inline dvd2_t sqrt2(dvd2_t x)
 #define LANES_ANY(m) (_mm512_test_epi64_mask((__m512i)(m), (__m512i)(m)) != 0)
 #define LANES_SQRT(x) (vd) _mm512_sqrt_pd((__m512d)(x))
 #include "drive_lanes_body.h"
-#undef LANES_W
-#undef LANES_FN
-#undef LANES_ATTR
-#undef LANES_NEG
-#undef LANES_SQRT
-#undef LANES_GATHER
-#undef LANES_ANY
 
 #endif
 

@@ -537,3 +537,11 @@ LANES_ATTR static void LANES_FN(const vsx_power *w, const dmodel *md, const doub
 #undef vi
 #undef dser
 #undef L_
+/* the including file's parameters: it sets them anew for the next width */
+#undef LANES_W
+#undef LANES_FN
+#undef LANES_ATTR
+#undef LANES_NEG
+#undef LANES_SQRT
+#undef LANES_GATHER
+#undef LANES_ANY

@@ -290,6 +290,21 @@ static void test_threads_identical(void **state)
 	vsx_map_free(&d);
 }
 
+/* grids of six axes with the trajectory keys slowest, between and
+ * fastest, and their values (p_avg, the drive's p_elec, the direct
+ * drive's), for the block and stream tests */
+static const char *const grids[3][6] = {
+	{ "freq_hz:0.5:3:3", "amp_deg:5:20:2", "k_s:10:750:4", "k_pi:10:750:3", "k_po:10:750:2",
+	  "gear_ratio:50:100:2" },
+	{ "k_s:10:750:4", "freq_hz:0.5:3:3", "k_pi:10:750:3", "amp_deg:5:20:2", "k_po:10:750:2",
+	  "gear_ratio:50:100:2" },
+	{ "k_s:10:750:4", "k_pi:10:750:3", "k_po:10:750:2", "gear_ratio:50:100:2",
+	  "amp_deg:5:20:2", "freq_hz:0.5:3:3" },
+};
+static const vsx_map_value grid_values[3] = { { VSX_MET_P_AVG, 0 },
+					      { VSX_MET_P_ELEC, 0 },
+					      { VSX_MET_P_ELEC, 1 } };
+
 /* Blocks of a grid (vsx_map_run_block) hold the same bits as the whole
  * run's slices, on grids of six axes with the trajectory keys in every
  * place (slowest, between, fastest), and each point equals
@@ -301,28 +316,19 @@ static void test_blocks_equal_whole(void **state)
 	vsx_params p;
 	vsx_params_default(&p);
 	p.topology = VSX_SIOPEA;
-	const char *grids[3][6] = {
-		{ "freq_hz:0.5:3:3", "amp_deg:5:20:2", "k_s:10:750:4", "k_pi:10:750:3",
-		  "k_po:10:750:2", "gear_ratio:50:100:2" },
-		{ "k_s:10:750:4", "freq_hz:0.5:3:3", "k_pi:10:750:3", "amp_deg:5:20:2",
-		  "k_po:10:750:2", "gear_ratio:50:100:2" },
-		{ "k_s:10:750:4", "k_pi:10:750:3", "k_po:10:750:2", "gear_ratio:50:100:2",
-		  "amp_deg:5:20:2", "freq_hz:0.5:3:3" },
-	};
-	vsx_map_value v[3] = { { VSX_MET_P_AVG, 0 }, { VSX_MET_P_ELEC, 0 }, { VSX_MET_P_ELEC, 1 } };
 	for (int g = 0; g < 3; g++) {
 		vsx_axis ax[6];
 		for (int a = 0; a < 6; a++)
 			ax[a] = axis(grids[g][a]);
 		vsx_map whole, b;
 		vsx_err e;
-		assert_int_equal(vsx_map_run_values(&whole, &p, ax, 6, v, 3, 2, NULL, NULL, &e), 0);
+		assert_int_equal(vsx_map_run_values(&whole, &p, ax, 6, grid_values, 3, 2, NULL, NULL, &e), 0);
 		assert_int_equal(whole.npoints, 4 * 3 * 3 * 2 * 2 * 2);
 		assert_int_equal(whole.total, whole.npoints);
 		size_t cuts[] = { 0, 1, 100, 101, 287, 288 };
 		for (int c = 0; c + 1 < 6; c++) {
 			size_t n = cuts[c + 1] - cuts[c];
-			assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, v, 3, cuts[c], n, 2, NULL, NULL, &e), 0);
+			assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, grid_values, 3, cuts[c], n, 2, NULL, NULL, &e), 0);
 			assert_int_equal(b.first, cuts[c]);
 			assert_int_equal(b.npoints, n);
 			for (int k = 0; k < 3; k++)
@@ -347,11 +353,11 @@ static void test_blocks_equal_whole(void **state)
 				fail_msg("grid %d point %zu: p_avg %.17g, compute %.17g", g, k,
 					 whole.p_avg[k], pr.p_avg);
 		}
-		assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, v, 3, 288, 1, 1, NULL, NULL, &e),
+		assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, grid_values, 3, 288, 1, 1, NULL, NULL, &e),
 				 VSX_EINVAL);
-		assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, v, 3, 200, 89, 1, NULL, NULL, &e),
+		assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, grid_values, 3, 200, 89, 1, NULL, NULL, &e),
 				 VSX_EINVAL);
-		assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, v, 3, 0, 0, 1, NULL, NULL, &e),
+		assert_int_equal(vsx_map_run_block(&b, &p, ax, 6, grid_values, 3, 0, 0, 1, NULL, NULL, &e),
 				 VSX_EINVAL);
 		vsx_map_free(&whole);
 	}
@@ -394,15 +400,6 @@ static void test_stream_equal_whole(void **state)
 	vsx_params p;
 	vsx_params_default(&p);
 	p.topology = VSX_SIOPEA;
-	const char *grids[3][6] = {
-		{ "freq_hz:0.5:3:3", "amp_deg:5:20:2", "k_s:10:750:4", "k_pi:10:750:3",
-		  "k_po:10:750:2", "gear_ratio:50:100:2" },
-		{ "k_s:10:750:4", "freq_hz:0.5:3:3", "k_pi:10:750:3", "amp_deg:5:20:2",
-		  "k_po:10:750:2", "gear_ratio:50:100:2" },
-		{ "k_s:10:750:4", "k_pi:10:750:3", "k_po:10:750:2", "gear_ratio:50:100:2",
-		  "amp_deg:5:20:2", "freq_hz:0.5:3:3" },
-	};
-	vsx_map_value v[3] = { { VSX_MET_P_AVG, 0 }, { VSX_MET_P_ELEC, 0 }, { VSX_MET_P_ELEC, 1 } };
 	for (int g = 0; g < 3; g++) {
 		vsx_axis ax[6];
 		for (int a = 0; a < 6; a++)
@@ -410,7 +407,7 @@ static void test_stream_equal_whole(void **state)
 		assert_int_equal(vsx_map_traj_first(ax, 6), g == 0);
 		vsx_map whole;
 		vsx_err e;
-		assert_int_equal(vsx_map_run_values(&whole, &p, ax, 6, v, 3, 1, NULL, NULL, &e), 0);
+		assert_int_equal(vsx_map_run_values(&whole, &p, ax, 6, grid_values, 3, 1, NULL, NULL, &e), 0);
 		const size_t spans[2][2] = { { 0, 288 }, { 101, 187 } };
 		const size_t chunks[] = { 1, 7, 100, 288, 1000 };
 		for (int sp = 0; sp < 2; sp++)
@@ -423,7 +420,7 @@ static void test_stream_equal_whole(void **state)
 					c.count = spans[sp][1];
 					c.chunk = chunks[ch];
 					c.nthreads = nt;
-					assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, c.first, c.count,
+					assert_int_equal(vsx_map_stream(&p, ax, 6, grid_values, 3, c.first, c.count,
 									c.chunk, nt, collect, &c, &e), 0);
 					pthread_mutex_destroy(&c.mu);
 					assert_false(c.bad);
@@ -441,15 +438,15 @@ static void test_stream_equal_whole(void **state)
 		c.chunk = 10;
 		c.nthreads = 2;
 		c.stop_at = 3;
-		assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, 0, 288, 10, 2, collect, &c, &e),
+		assert_int_equal(vsx_map_stream(&p, ax, 6, grid_values, 3, 0, 288, 10, 2, collect, &c, &e),
 				 VSX_EINVAL);
 		expect_contains(e.msg, "stopped");
 		assert_true(c.npieces >= 3 && c.npieces <= 4); /* the other thread's piece too */
-		assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, 200, 89, 10, 1, collect, &c, &e),
+		assert_int_equal(vsx_map_stream(&p, ax, 6, grid_values, 3, 200, 89, 10, 1, collect, &c, &e),
 				 VSX_EINVAL);
-		assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, 0, 0, 10, 1, collect, &c, &e),
+		assert_int_equal(vsx_map_stream(&p, ax, 6, grid_values, 3, 0, 0, 10, 1, collect, &c, &e),
 				 VSX_EINVAL);
-		assert_int_equal(vsx_map_stream(&p, ax, 6, v, 3, 0, 10, 0, 1, collect, &c, &e),
+		assert_int_equal(vsx_map_stream(&p, ax, 6, grid_values, 3, 0, 10, 0, 1, collect, &c, &e),
 				 VSX_EINVAL);
 		pthread_mutex_destroy(&c.mu);
 	}
